@@ -1,0 +1,39 @@
+# The README's commands. `make demo` and `make test` each do all set-up on a fresh machine.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+TORCH := torch==2.13.0
+
+.PHONY: setup demo test lint format bench clean
+
+setup: $(STAMP)
+
+# torch goes first with its pin (the CPU wheel); the project's range then admits it and adds nothing.
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/pip install -q $(TORCH)
+	$(BIN)/pip install -q -e '.[service,dev]'
+	$(BIN)/python -c "import cv2; cv2.xfeatures2d; cv2.SIFT_create()"
+	touch $(STAMP)
+
+demo: setup
+	$(BIN)/python -m sparis.demo
+
+test: setup
+	$(BIN)/python -m pytest
+
+lint: setup
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+	$(BIN)/mypy
+
+format: setup
+	$(BIN)/ruff format .
+	$(BIN)/ruff check --fix .
+
+bench: setup
+	$(BIN)/python -m benchmarks.toy_scenes
+
+clean:
+	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache

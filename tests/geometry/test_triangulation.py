@@ -1,0 +1,110 @@
+import math
+
+import cv2
+import numpy as np
+import pytest
+import torch
+
+from sparis.geometry.camera import camera_rays, project
+from sparis.geometry.transforms import look_at
+from sparis.geometry.triangulation import (
+    projection_matrix,
+    triangulate_dlt,
+    triangulate_midpoint,
+    triangulation_angle,
+)
+
+D = torch.float64
+K = torch.tensor([[500.0, 0.0, 320.0], [0.0, 500.0, 240.0], [0.0, 0.0, 1.0]], dtype=D)
+UP = torch.tensor([0.0, 0.0, 1.0], dtype=D)
+
+
+def t(*v):
+    return torch.tensor(v, dtype=D)
+
+
+def test_midpoint_hand_worked_skew_rays():
+    # Ray A: x axis from the origin. Ray B: from (1, 1, 1) along -y, 1 m above ray A.
+    res = triangulate_midpoint(t(0, 0, 0)[None], t(1, 0, 0)[None], t(1, 1, 1)[None], t(0, -1, 0)[None])
+    assert torch.allclose(res.points, t(1, 0, 0.5)[None])
+    assert res.depth_ref.item() == pytest.approx(1.0)
+    assert res.depth_src.item() == pytest.approx(1.0)
+    assert res.gap.item() == pytest.approx(1.0)
+    assert res.valid.item()
+
+
+def test_midpoint_recovers_point_and_ray_depths():
+    c2w_r = look_at(t(0, 0, 1.5), t(0, 3, 1), UP)
+    c2w_s = look_at(t(0.5, 0.1, 1.4), t(0, 3, 1), UP)
+    X = t(0.2, 2.8, 0.9)[None]
+    x_r, _ = project(K, c2w_r, X)
+    x_s, _ = project(K, c2w_s, X)
+    o_r, d_r = camera_rays(K, c2w_r, x_r)
+    o_s, d_s = camera_rays(K, c2w_s, x_s)
+    res = triangulate_midpoint(o_r, d_r, o_s, d_s)
+    assert torch.allclose(res.points, X, atol=1e-9)
+    assert res.depth_ref.item() == pytest.approx((X - c2w_r[:3, 3]).norm().item())
+    assert res.depth_src.item() == pytest.approx((X - c2w_s[:3, 3]).norm().item())
+    assert res.gap.item() == pytest.approx(0.0, abs=1e-9)
+
+
+def test_near_parallel_rays_are_invalid_nan():
+    res = triangulate_midpoint(t(0, 0, 0)[None], t(0, 0, 1)[None], t(0.1, 0, 0)[None], t(0, 0, 1)[None])
+    assert not res.valid.item()
+    assert torch.isnan(res.points).all() and torch.isnan(res.depth_ref).all() and torch.isnan(res.gap).all()
+    tiny = math.radians(0.01)
+    d = t(math.sin(tiny), 0, math.cos(tiny))[None]
+    assert not triangulate_midpoint(t(0, 0, 0)[None], t(0, 0, 1)[None], t(0.1, 0, 0)[None], d).valid.item()
+
+
+def test_point_behind_a_camera_is_invalid_but_returned():
+    # Rays diverge: closest points lie behind both origins.
+    res = triangulate_midpoint(t(0, 0, 0)[None], t(-1, 0, 1)[None] / math.sqrt(2),
+                               t(1, 0, 0)[None], t(1, 0, 1)[None] / math.sqrt(2))
+    assert res.depth_ref.item() < 0 and res.depth_src.item() < 0
+    assert not res.valid.item()
+    assert torch.isfinite(res.points).all()
+
+
+def test_nan_inputs_give_invalid_nan():
+    res = triangulate_midpoint(t(0, 0, float("nan"))[None], t(0, 0, 1)[None], t(1, 0, 0)[None], t(-1, 0, 1)[None])
+    assert not res.valid.item() and torch.isnan(res.points).all()
+    P = projection_matrix(K, torch.eye(4, dtype=D))
+    out = triangulate_dlt(P, P, t(float("nan"), 1)[None], t(2, 1)[None])
+    assert torch.isnan(out).all()
+
+
+def test_dlt_matches_opencv_and_midpoint():
+    rng = np.random.default_rng(3)
+    c2w_r = look_at(t(0, 0, 1.5), t(0, 3, 1), UP)
+    c2w_s = look_at(t(0.7, 0.2, 1.3), t(0.2, 3, 1), UP)
+    X = torch.from_numpy(rng.normal([0, 3, 1], 0.4, size=(30, 3)))
+    x_r, _ = project(K, c2w_r, X)
+    x_s, _ = project(K, c2w_s, X)
+    noise = torch.from_numpy(rng.normal(0, 0.5, size=(2, 30, 2)))
+    x_r, x_s = x_r + noise[0], x_s + noise[1]
+    P_r, P_s = projection_matrix(K, c2w_r), projection_matrix(K, c2w_s)
+    ours = triangulate_dlt(P_r, P_s, x_r, x_s)
+    hom = cv2.triangulatePoints(P_r.numpy(), P_s.numpy(), x_r.numpy().T, x_s.numpy().T)
+    ref = (hom[:3] / hom[3]).T
+    assert np.allclose(ours.numpy(), ref, atol=1e-6)
+    # With noisy pixels the midpoint and DLT agree closely too.
+    mid = triangulate_midpoint(*camera_rays(K, c2w_r, x_r), *camera_rays(K, c2w_s, x_s))
+    assert (mid.points - ours).norm(dim=-1).max() < 0.02
+
+
+def test_triangulation_angle_hand_worked():
+    ang = triangulation_angle(t(0, 1, 0)[None], t(0, 0, 0), t(1, 1, 0))
+    assert ang.item() == pytest.approx(math.pi / 2)
+
+
+def test_batched_equals_looped():
+    torch.manual_seed(4)
+    o1, o2 = torch.randn(3, 6, 3, dtype=D), torch.randn(3, 6, 3, dtype=D)
+    d1 = torch.nn.functional.normalize(torch.randn(3, 6, 3, dtype=D), dim=-1)
+    d2 = torch.nn.functional.normalize(torch.randn(3, 6, 3, dtype=D), dim=-1)
+    batched = triangulate_midpoint(o1, d1, o2, d2)
+    for i in range(3):
+        one = triangulate_midpoint(o1[i], d1[i], o2[i], d2[i])
+        assert torch.allclose(batched.points[i], one.points)
+        assert torch.equal(batched.valid[i], one.valid)
