@@ -43,7 +43,9 @@ def pixels_to_camera_directions(K: torch.Tensor, pixels: torch.Tensor) -> torch.
     return torch.stack([x, y, torch.ones_like(x)], dim=-1)
 
 
-def camera_rays(K: torch.Tensor, c2w: torch.Tensor, pixels: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+def camera_rays(
+    K: torch.Tensor, c2w: torch.Tensor, pixels: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor]:
     """World-frame rays through pixel coordinates.
 
     Args:
@@ -79,7 +81,9 @@ def project(K: torch.Tensor, c2w: torch.Tensor, points: torch.Tensor) -> tuple[t
     return pixels, z
 
 
-def backproject(K: torch.Tensor, c2w: torch.Tensor, pixels: torch.Tensor, z_depth: torch.Tensor) -> torch.Tensor:
+def backproject(
+    K: torch.Tensor, c2w: torch.Tensor, pixels: torch.Tensor, z_depth: torch.Tensor
+) -> torch.Tensor:
     """Lift pixels with z-depth to world points.
 
     Args:

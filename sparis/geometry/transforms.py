@@ -61,7 +61,7 @@ def rotation_error(pose: torch.Tensor) -> torch.Tensor:
 
 
 def is_rigid(pose: torch.Tensor, tol: float = 1e-5) -> torch.Tensor:
-    """``(..., 4, 4)`` -> ``(...,)`` bool: finite, bottom row ``[0 0 0 1]``, rotation orthonormal with det +1."""
+    """``(..., 4, 4)`` -> ``(...,)`` bool: finite, bottom row ``[0 0 0 1]``, rotation orthonormal, det +1."""
     _check_pose(pose)
     finite = torch.isfinite(pose).all(dim=-1).all(dim=-1)
     bottom = torch.tensor([0.0, 0.0, 0.0, 1.0], dtype=pose.dtype, device=pose.device)

@@ -97,7 +97,9 @@ def triangulate_dlt(
     return torch.where(bad[..., None], torch.full_like(points, float("nan")), points)
 
 
-def triangulation_angle(points: torch.Tensor, centre_ref: torch.Tensor, centre_src: torch.Tensor) -> torch.Tensor:
+def triangulation_angle(
+    points: torch.Tensor, centre_ref: torch.Tensor, centre_src: torch.Tensor
+) -> torch.Tensor:
     """Angle subtended at each point by the two camera centres, radians.
 
     Args:

@@ -39,7 +39,9 @@ def test_project_hand_worked():
 
 
 def test_point_behind_camera_projects_to_nan_with_negative_depth():
-    pix, z = project(K, torch.eye(4, dtype=torch.float64), torch.tensor([[0.0, 0.0, -1.0]], dtype=torch.float64))
+    pix, z = project(
+        K, torch.eye(4, dtype=torch.float64), torch.tensor([[0.0, 0.0, -1.0]], dtype=torch.float64)
+    )
     assert torch.isnan(pix).all()
     assert z.item() == -1.0
 
@@ -66,8 +68,11 @@ def test_look_at_points_the_optical_axis_at_the_target():
 )
 def test_backproject_then_project_roundtrip(eye, depth, u, v):
     eye_t = torch.tensor(eye, dtype=torch.float64)
-    c2w = look_at(eye_t, eye_t + torch.tensor([1.0, 0.3, -0.2], dtype=torch.float64),
-                  torch.tensor([0.0, 0.0, 1.0], dtype=torch.float64))
+    c2w = look_at(
+        eye_t,
+        eye_t + torch.tensor([1.0, 0.3, -0.2], dtype=torch.float64),
+        torch.tensor([0.0, 0.0, 1.0], dtype=torch.float64),
+    )
     pixels = torch.tensor([[u, v]], dtype=torch.float64)
     X = backproject(K, c2w, pixels, torch.tensor([depth], dtype=torch.float64))
     pix, z = project(K, c2w, X)
@@ -82,8 +87,11 @@ def test_backproject_then_project_roundtrip(eye, depth, u, v):
 def test_batched_equals_looped():
     torch.manual_seed(0)
     eyes = torch.randn(5, 3, dtype=torch.float64)
-    c2ws = look_at(eyes, eyes + torch.randn(5, 3, dtype=torch.float64),
-                   torch.tensor([0.0, 0.0, 1.0], dtype=torch.float64))
+    c2ws = look_at(
+        eyes,
+        eyes + torch.randn(5, 3, dtype=torch.float64),
+        torch.tensor([0.0, 0.0, 1.0], dtype=torch.float64),
+    )
     pts = torch.randn(5, 7, 3, dtype=torch.float64) * 3
     pix_b, z_b = project(K.expand(5, 3, 3), c2ws, pts)
     for i in range(5):

@@ -40,7 +40,11 @@ def test_fundamental_hand_worked_pure_translation_along_x():
     c2w_s = make_pose(torch.eye(3, dtype=D), torch.tensor([1.0, 0.0, 0.0], dtype=D))
     F = fundamental_from_poses(K, c2w_r, K, c2w_s)
     # t = (-1, 0, 0): E = [t]x = [[0,0,0],[0,0,1],[0,-1,0]]; F = K^-T E K^-1.
-    expected = torch.linalg.inv(K).T @ torch.tensor([[0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]], dtype=D) @ torch.linalg.inv(K)
+    expected = (
+        torch.linalg.inv(K).T
+        @ torch.tensor([[0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]], dtype=D)
+        @ torch.linalg.inv(K)
+    )
     assert torch.allclose(F, expected)
     x_r = torch.tensor([[100.0, 200.0]], dtype=D)
     same_row = torch.tensor([[40.0, 200.0]], dtype=D)

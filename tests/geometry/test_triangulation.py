@@ -59,15 +59,18 @@ def test_near_parallel_rays_are_invalid_nan():
 
 def test_point_behind_a_camera_is_invalid_but_returned():
     # Rays diverge: closest points lie behind both origins.
-    res = triangulate_midpoint(t(0, 0, 0)[None], t(-1, 0, 1)[None] / math.sqrt(2),
-                               t(1, 0, 0)[None], t(1, 0, 1)[None] / math.sqrt(2))
+    res = triangulate_midpoint(
+        t(0, 0, 0)[None], t(-1, 0, 1)[None] / math.sqrt(2), t(1, 0, 0)[None], t(1, 0, 1)[None] / math.sqrt(2)
+    )
     assert res.depth_ref.item() < 0 and res.depth_src.item() < 0
     assert not res.valid.item()
     assert torch.isfinite(res.points).all()
 
 
 def test_nan_inputs_give_invalid_nan():
-    res = triangulate_midpoint(t(0, 0, float("nan"))[None], t(0, 0, 1)[None], t(1, 0, 0)[None], t(-1, 0, 1)[None])
+    res = triangulate_midpoint(
+        t(0, 0, float("nan"))[None], t(0, 0, 1)[None], t(1, 0, 0)[None], t(-1, 0, 1)[None]
+    )
     assert not res.valid.item() and torch.isnan(res.points).all()
     P = projection_matrix(K, torch.eye(4, dtype=D))
     out = triangulate_dlt(P, P, t(float("nan"), 1)[None], t(2, 1)[None])

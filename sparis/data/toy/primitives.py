@@ -4,7 +4,8 @@ World frame of the toy scenes: metres, z up, floor at z = 0. Each primitive answ
 ``hit(origins, dirs) -> t`` (ray distance to the first hit in front of the origin, ``inf`` for a miss)
 and ``surface(points) -> (normals, uv, face)`` at hit points, where ``normals`` point into free space
 (the side the camera sees), ``uv`` are surface coordinates in metres for texturing and ``face`` indexes the
-primitive's materials. ``mesh()`` gives the ground-truth triangles, normals facing free space.
+primitive's materials. ``mesh()`` gives the ground-truth triangles, normals facing free space, and
+``bounding_sphere()`` a ``(centre, radius)`` enclosing the primitive (to skip rays that cannot hit it).
 """
 
 from __future__ import annotations
@@ -32,8 +33,13 @@ def _slabs(o: np.ndarray, d: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tupl
         inv = 1.0 / d
         t0 = (lo - o) * inv
         t1 = (hi - o) * inv
-    t0, t1 = np.nan_to_num(t0, nan=-np.inf), np.nan_to_num(t1, nan=np.inf)
-    return np.minimum(t0, t1).max(axis=1), np.maximum(t0, t1).min(axis=1)
+    # 0 * inf is NaN for a ray on a slab plane: treat it as inside that slab.
+    t0 = np.nan_to_num(t0, nan=-np.inf, posinf=np.inf, neginf=-np.inf)
+    t1 = np.nan_to_num(t1, nan=np.inf, posinf=np.inf, neginf=-np.inf)
+    near, far = np.minimum(t0, t1), np.maximum(t0, t1)
+    t_in = np.maximum(np.maximum(near[:, 0], near[:, 1]), near[:, 2])
+    t_out = np.minimum(np.minimum(far[:, 0], far[:, 1]), far[:, 2])
+    return t_in, t_out
 
 
 @dataclass(frozen=True)
@@ -53,7 +59,9 @@ class Room:
     def surface(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         hi = np.asarray(self.size)
         # Distance to each of the six planes; the nearest one is the face hit.
-        dist = np.stack([p[:, 2], hi[2] - p[:, 2], p[:, 0], hi[0] - p[:, 0], p[:, 1], hi[1] - p[:, 1]], axis=1)
+        dist = np.stack(
+            [p[:, 2], hi[2] - p[:, 2], p[:, 0], hi[0] - p[:, 0], p[:, 1], hi[1] - p[:, 1]], axis=1
+        )
         face = dist.argmin(axis=1)
         inward = np.array([[0, 0, 1], [0, 0, -1], [1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], dtype=float)
         normals = inward[face]
@@ -68,6 +76,9 @@ class Room:
         box = trimesh.creation.box(bounds=[[0.0, 0.0, 0.0], list(self.size)])
         box.invert()  # seen from inside: normals point into the room
         return box
+
+    def bounding_sphere(self) -> tuple[np.ndarray, float]:
+        return np.asarray(self.size) / 2, float(np.inf)
 
 
 @dataclass(frozen=True)
@@ -100,6 +111,9 @@ class Box:
         # Measured from a corner of the face, so a texture tile as big as the face shows once.
         uv = np.take_along_axis(local + h, other, axis=1) + 3.0 * axis[:, None]
         return normals, uv, np.zeros(len(p), dtype=np.int64)
+
+    def bounding_sphere(self) -> tuple[np.ndarray, float]:
+        return np.asarray(self.center), float(np.linalg.norm(self.half))
 
     def mesh(self) -> trimesh.Trimesh:
         transform = np.eye(4)
@@ -154,6 +168,10 @@ class Cylinder:
         uv = np.where(side[:, None], np.stack([angle * self.radius, p[:, 2]], 1), rel + 5.0)
         return normals, uv, np.zeros(len(p), dtype=np.int64)
 
+    def bounding_sphere(self) -> tuple[np.ndarray, float]:
+        half_h = (self.z1 - self.z0) / 2
+        return np.array([*self.xy, self.z0 + half_h]), float(np.hypot(self.radius, half_h))
+
     def mesh(self) -> trimesh.Trimesh:
         transform = np.eye(4)
         transform[:3, 3] = [self.xy[0], self.xy[1], (self.z0 + self.z1) / 2]
@@ -180,13 +198,16 @@ class Sphere:
             root = np.sqrt(np.where(disc >= 0, disc, np.nan))
             t_near, t_far = -b - root, -b + root
         t = np.where(t_near > _EPS, t_near, np.where(t_far > _EPS, t_far, np.inf))
-        return np.nan_to_num(t, nan=np.inf)
+        return np.nan_to_num(t, nan=np.inf, posinf=np.inf)
 
     def surface(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         normals = (p - np.asarray(self.center)) / self.radius
         lon = np.arctan2(normals[:, 1], normals[:, 0])
         lat = np.arcsin(np.clip(normals[:, 2], -1.0, 1.0))
         return normals, np.stack([lon, lat], 1) * self.radius, np.zeros(len(p), dtype=np.int64)
+
+    def bounding_sphere(self) -> tuple[np.ndarray, float]:
+        return np.asarray(self.center), self.radius
 
     def mesh(self) -> trimesh.Trimesh:
         sphere = trimesh.creation.icosphere(subdivisions=SPHERE_SUBDIVISIONS, radius=self.radius)

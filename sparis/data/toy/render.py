@@ -35,10 +35,20 @@ def cast(scene: ToyScene, origins: np.ndarray, dirs: np.ndarray) -> tuple[np.nda
     t_best = np.full(len(origins), np.inf)
     index = np.full(len(origins), -1, dtype=np.int64)
     for i, surf in enumerate(scene.surfaces):
-        t = surf.primitive.hit(origins, dirs)
-        closer = t < t_best
-        t_best[closer] = t[closer]
-        index[closer] = i
+        centre, radius = surf.primitive.bounding_sphere()
+        if np.isfinite(radius):
+            # Cheap rejection: only rays that pass through the bounding sphere get the exact test.
+            oc = centre - origins
+            along = (oc * dirs).sum(1)
+            cand = np.flatnonzero(((oc**2).sum(1) - along**2 <= radius**2) & (along + radius > 0))
+        else:
+            cand = np.arange(len(origins))
+        if len(cand) == 0:
+            continue
+        t = surf.primitive.hit(origins[cand], dirs[cand])
+        closer = t < t_best[cand]
+        t_best[cand[closer]] = t[closer]
+        index[cand[closer]] = i
     return t_best, index
 
 

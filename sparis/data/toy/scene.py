@@ -59,7 +59,9 @@ class ToyScene:
 
     def gt_mesh(self) -> trimesh.Trimesh:
         """Ground-truth triangle mesh of every surface (world frame, metres), normals facing free space."""
-        return trimesh.util.concatenate([s.primitive.mesh() for s in self.surfaces])
+        mesh = trimesh.util.concatenate([s.primitive.mesh() for s in self.surfaces])
+        assert isinstance(mesh, trimesh.Trimesh)
+        return mesh
 
 
 def scannet_intrinsics(width: int, height: int) -> np.ndarray:
@@ -90,9 +92,26 @@ def _wall_materials(rng: np.random.Generator) -> tuple[Material, ...]:
 
 
 def _object_material(rng: np.random.Generator) -> Material:
-    name = rng.choice(["astronaut", "coffee", "chelsea", "rocket", "hubble_deep_field", "immunohistochemistry",
-                       "retina", "coins", "camera", "noise:21", "noise:33", "gravel", "brick"])
-    tint = tuple(rng.uniform(0.6, 1.0, 3)) if name in ("coins", "camera", "gravel", "brick") else (1.0, 1.0, 1.0)
+    name = rng.choice(
+        [
+            "astronaut",
+            "coffee",
+            "chelsea",
+            "rocket",
+            "hubble_deep_field",
+            "immunohistochemistry",
+            "retina",
+            "coins",
+            "camera",
+            "noise:21",
+            "noise:33",
+            "gravel",
+            "brick",
+        ]
+    )
+    tint = (
+        tuple(rng.uniform(0.6, 1.0, 3)) if name in ("coins", "camera", "gravel", "brick") else (1.0, 1.0, 1.0)
+    )
     return Material(str(name), tile_m=float(rng.uniform(0.5, 1.0)), tint=tint)
 
 
@@ -106,7 +125,7 @@ def _furniture(rng: np.random.Generator, size: np.ndarray, count: int, band: flo
     while pieces < count and attempts < 400:
         attempts += 1
         kind = kinds[rng.integers(len(kinds))] if pieces >= 3 else ["table", "cabinet", "frame"][pieces]
-        wall = rng.integers(4)  # 0: x=0, 1: x=W, 2: y=0, 3: y=D
+        wall = int(rng.integers(4))  # 0: x=0, 1: x=W, 2: y=0, 3: y=D
         along_len = size[1] if wall < 2 else size[0]
         along = rng.uniform(0.5, along_len - 0.5)
         mat = _object_material(rng)
@@ -126,8 +145,17 @@ def _furniture(rng: np.random.Generator, size: np.ndarray, count: int, band: flo
             x, y = at(0.015)
             z = rng.uniform(1.1, 1.9)
             piece = [Box((x, y, z), (0.015, w / 2, h / 2), yaw)]
-            out.append(Surface(piece[0], (Material(str(rng.choice(["astronaut", "coffee", "chelsea", "rocket"])),
-                                                   tile_m=max(w, h)),), "frame"))
+            out.append(
+                Surface(
+                    piece[0],
+                    (
+                        Material(
+                            str(rng.choice(["astronaut", "coffee", "chelsea", "rocket"])), tile_m=max(w, h)
+                        ),
+                    ),
+                    "frame",
+                )
+            )
             pieces += 1
             continue
         if kind == "table":
@@ -172,8 +200,13 @@ def _furniture(rng: np.random.Generator, size: np.ndarray, count: int, band: flo
             for sx in (-1, 1):
                 for sy in (-1, 1):
                     lx, ly = sx * (td / 2 - leg), sy * (tw / 2 - leg)
-                    prims.append(Box((x + c * lx - s * ly, y + s * lx + c * ly, (th - top) / 2),
-                                     (leg / 2, leg / 2, (th - top) / 2), yaw))
+                    prims.append(
+                        Box(
+                            (x + c * lx - s * ly, y + s * lx + c * ly, (th - top) / 2),
+                            (leg / 2, leg / 2, (th - top) / 2),
+                            yaw,
+                        )
+                    )
             ball_r = rng.uniform(0.06, 0.12)  # a small object on the table
             prims.append(Sphere((x, y, th + ball_r), ball_r))
         elif kind in ("stool", "column"):
@@ -234,7 +267,9 @@ def make_room(
     exposure = None
     if exposure_jitter > 0:
         exposure = np.exp(rng.normal(0, exposure_jitter, views))
-    return ToyScene(surfaces, scannet_intrinsics(width, height), c2w, width, height, exposure=exposure, seed=seed)
+    return ToyScene(
+        surfaces, scannet_intrinsics(width, height), c2w, width, height, exposure=exposure, seed=seed
+    )
 
 
 def make_tiny(views: int = 4, size: int = 32) -> ToyScene:
