@@ -59,6 +59,53 @@ def _cmd_toy(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_bundle(args: argparse.Namespace) -> int:
+    from sparis.data.bundle import Bundle, BundleError
+    from sparis.data.errors import DatasetError
+    from sparis.data.importers import load_dataset
+    from sparis.data.sampling import SamplingConfig
+    from sparis.pipeline.stages import run_input, run_sampling
+
+    options = {"model": args.colmap_model} if args.colmap_model is not None else {}
+    method = args.sampling or ("coverage" if args.views else "all")
+    try:
+        dataset = load_dataset(Path(args.input), format=args.format, **options)
+        bundle = Bundle.create(args.output, overwrite=args.overwrite)
+        run_input(bundle, dataset, gt_mesh=Path(args.gt_mesh) if args.gt_mesh else None)
+        run_sampling(bundle, SamplingConfig(method=method, views=args.views))
+    except (DatasetError, BundleError) as err:
+        raise CliError(str(err)) from None
+    except ValueError as err:  # sampling options out of range
+        raise CliError(f"--views/--sampling: {err}") from None
+    print(json.dumps(bundle.summary()))
+    return 0
+
+
+def _cmd_info(args: argparse.Namespace) -> int:
+    from sparis.data.bundle import Bundle, BundleError
+
+    try:
+        summary = Bundle.open(args.bundle).summary()
+    except BundleError as err:
+        raise CliError(str(err)) from None
+    if args.json:
+        print(json.dumps(summary, indent=1))
+        return 0
+    print(f"bundle      {summary['url']} (schema {summary['schema_version']})")
+    if "views" in summary:
+        w, h = summary["resolution"]
+        print(f"input       {summary['views']} views, {w}x{h}, from {summary['source_format']}")
+        gt = "yes" if summary["gt_mesh"] else "no"
+        print(f"extras      {', '.join(summary['extras']) or 'none'}; GT mesh: {gt}")
+    if "sampling" in summary:
+        s = summary["sampling"]
+        print(f"sampling    {s['method']}: {len(s['selected'])} views {s['selected']}")
+    print("stages      " + ", ".join(f"{k} {v}" for k, v in summary["stages"].items()))
+    for name, value in summary.get("metrics", {}).items():
+        print(f"metric      {name} = {value}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sparis", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -80,6 +127,29 @@ def build_parser() -> argparse.ArgumentParser:
     )
     toy.add_argument("--overwrite", action="store_true", help="write into a non-empty folder")
     toy.set_defaults(run=_cmd_toy)
+
+    bundle = sub.add_parser("bundle", help="import a dataset folder, choose views and write a scene bundle")
+    bundle.add_argument("input", help="dataset folder in any supported format (docs/formats.md)")
+    bundle.add_argument("--output", required=True, help="scene bundle to write (SCENE.zarr)")
+    bundle.add_argument("--format", default="auto", help="input format (auto-detected by default)")
+    bundle.add_argument("--views", type=_positive("--views", 1), default=None, help="number of views to keep")
+    bundle.add_argument(
+        "--sampling",
+        choices=["all", "uniform", "coverage"],
+        default=None,
+        help="view sampling (default: coverage with --views, else all)",
+    )
+    bundle.add_argument("--gt-mesh", default=None, help="ground-truth mesh (PLY/OBJ, input world frame)")
+    bundle.add_argument(
+        "--colmap-model", type=int, default=None, help="COLMAP: use sparse/N (default: largest)"
+    )
+    bundle.add_argument("--overwrite", action="store_true", help="replace an existing bundle")
+    bundle.set_defaults(run=_cmd_bundle)
+
+    info = sub.add_parser("info", help="summarise a scene bundle")
+    info.add_argument("bundle", help="SCENE.zarr, an fsspec URL or an exported .zip")
+    info.add_argument("--json", action="store_true", help="print JSON")
+    info.set_defaults(run=_cmd_info)
     return parser
 
 

@@ -7,7 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from sparis.data.dataset import Dataset, Frame
+from sparis.data.dataset import Dataset, Frame, parse_matrix
+from sparis.data.errors import DatasetError
 
 FILENAME = "sparis.json"
 FORMAT = "sparis-dataset"
@@ -34,6 +35,8 @@ def write_native(dataset: Dataset) -> Path:
                 "c2w": np.asarray(f.c2w, dtype=float).tolist(),
                 **({"depth": f.depth} if f.depth else {}),
                 **({"normal": f.normal} if f.normal else {}),
+                **({"mask": f.mask} if f.mask else {}),
+                **({"distortion": np.asarray(f.distortion).tolist()} if f.distortion is not None else {}),
             }
             for f in dataset.frames
         ],
@@ -45,23 +48,65 @@ def write_native(dataset: Dataset) -> Path:
     return path
 
 
+def load_json(path: Path) -> dict:
+    """A JSON object from a file, or a :class:`DatasetError` naming the file."""
+    try:
+        doc = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise DatasetError("missing_file", "file not found", file=path) from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise DatasetError("invalid_field", f"not valid JSON ({err})", file=path) from None
+    if not isinstance(doc, dict):
+        raise DatasetError("invalid_field", "expected a JSON object at the top level", file=path)
+    return doc
+
+
 def read_native(root: Path) -> Dataset:
-    """Read a native dataset folder. Validation of the values is the importers' job (issue: bundle)."""
+    """Read a native dataset folder (values are checked by ``sparis.data.validate``)."""
     root = Path(root)
-    doc = json.loads((root / FILENAME).read_text())
+    path = root / FILENAME
+    doc = load_json(path)
     if doc.get("format") != FORMAT:
-        raise ValueError(f"{root / FILENAME}: field 'format' must be {FORMAT!r}")
-    frames = [
-        Frame(
-            name=f["name"],
-            image=f["image"],
-            K=np.asarray(f["K"], dtype=np.float64),
-            c2w=np.asarray(f["c2w"], dtype=np.float64),
-            width=int(f["width"]),
-            height=int(f["height"]),
-            depth=f.get("depth"),
-            normal=f.get("normal"),
+        raise DatasetError("invalid_field", f"must be {FORMAT!r}", file=path, field="format")
+    frames_doc = doc.get("frames")
+    if not isinstance(frames_doc, list):
+        raise DatasetError("invalid_field", "expected a list of frames", file=path, field="frames")
+    frames = []
+    for i, f in enumerate(frames_doc):
+        where = f"frames[{i}]"
+        if not isinstance(f, dict):
+            raise DatasetError("invalid_field", "expected an object", file=path, field=where)
+        try:
+            width, height = int(f["width"]), int(f["height"])
+            image = f["image"]
+        except KeyError as err:
+            raise DatasetError(
+                "invalid_field", "missing", file=path, field=f"{where}.{err.args[0]}"
+            ) from None
+        except (TypeError, ValueError):
+            raise DatasetError(
+                "invalid_field", "width and height must be integers", file=path, field=where
+            ) from None
+        dist = f.get("distortion")
+        frames.append(
+            Frame(
+                name=str(f.get("name", Path(str(image)).stem)),
+                image=image,
+                K=parse_matrix(f.get("K"), (3, 3), file=path, field=f"{where}.K"),
+                c2w=parse_matrix(f.get("c2w"), (4, 4), file=path, field=f"{where}.c2w"),
+                width=width,
+                height=height,
+                depth=f.get("depth"),
+                normal=f.get("normal"),
+                mask=f.get("mask"),
+                distortion=None
+                if dist is None
+                else parse_matrix(dist, (5,), file=path, field=f"{where}.distortion"),
+            )
         )
-        for f in doc["frames"]
-    ]
-    return Dataset(root, frames, doc.get("gt_mesh"), doc.get("source", {}))
+    source = {
+        "format": "native",
+        "conversions": [],
+        **({"origin": doc["source"]} if doc.get("source") else {}),
+    }
+    return Dataset(root, frames, doc.get("gt_mesh"), source)

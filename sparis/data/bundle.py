@@ -1,0 +1,270 @@
+"""The zarr (v3) scene bundle: everything a job learns about a scene, one group per pipeline stage.
+
+Schema (``docs/bundle.md`` describes every field)::
+
+    SCENE.zarr/            attrs: schema_version, conventions, stages, source, options, normalisation
+      input/               stage "input": rgb (V, H, W, 3) u8, K (V, 3, 3), c2w (V, 4, 4), optional depth,
+                           normals, mask, gt_vertices, gt_faces; attrs: names, width, height, ...
+      sampling/            stage "sampling": selected (K,), scores (K,), partner (K,), overlap (V, V)
+      matches/, priors/, training/, mesh/, metrics/   later stages
+
+A stage writes only its own group and marks itself complete last (``with bundle.stage(name) as group``):
+a crash mid-stage leaves earlier stages intact, and re-running the stage starts its group afresh.
+Bundles open from a local path, an fsspec URL (``memory://``, ``s3://``, ...) or a ``.zip`` export.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import datetime as dt
+import zipfile
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal, cast
+
+import fsspec
+import numpy as np
+import zarr
+import zarr.storage
+
+from sparis.geometry import conventions
+
+SCHEMA_VERSION = 1
+#: Pipeline stages in order; each owns the bundle group of the same name.
+STAGES = ("input", "sampling", "matches", "priors", "training", "mesh", "metrics")
+CONVENTIONS = {
+    "units": conventions.UNITS,
+    "camera_axes": conventions.CAMERA_AXES,
+    "pose": "camera_to_world",
+    "pixel_centre": conventions.PIXEL_CENTER_OFFSET,
+    "depth": "z",
+    "sdf_sign": "positive outside",
+}
+
+
+class BundleError(Exception):
+    """A bundle that is missing, of another schema, or lacks a stage that was asked for."""
+
+
+def _array(group: zarr.Group, name: str) -> zarr.Array:
+    node = group[name]
+    if not isinstance(node, zarr.Array):
+        raise BundleError(f"{group.path}/{name} is not an array")
+    return node
+
+
+def _attr(node: zarr.Group | zarr.Array, key: str, default: Any = None) -> Any:
+    return cast(Any, node.attrs.get(key, default))
+
+
+def _now() -> str:
+    return dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """The views a job uses: indices into ``input``, and why each was chosen."""
+
+    method: str
+    selected: np.ndarray  #: ``(K,)`` view indices, ascending
+    scores: np.ndarray  #: ``(K,)`` score at selection (coverage: distance to views already chosen)
+    partner: np.ndarray  #: ``(K,)`` index of the selected view it overlaps most (-1: none)
+    overlap: np.ndarray  #: ``(V, V)`` estimated frustum overlap between all input views
+
+
+class Bundle:
+    """A scene bundle opened for reading or writing; see the module docstring for the layout."""
+
+    def __init__(self, group: zarr.Group, url: str):
+        self.group = group
+        self.url = url
+
+    # --- opening -----------------------------------------------------------------------------------
+
+    @classmethod
+    def create(cls, url: str | Path, overwrite: bool = False) -> Bundle:
+        """Create an empty bundle (refuses to replace an existing one unless ``overwrite``)."""
+        url = str(url)
+        if not overwrite and _exists(url):
+            raise BundleError(f"{url}: a bundle already exists (pass overwrite to replace it)")
+        group = zarr.open_group(url, mode="w")
+        group.attrs.update(
+            cast(Any, {"schema_version": SCHEMA_VERSION, "conventions": CONVENTIONS, "stages": {}})
+        )
+        return cls(group, url)
+
+    @classmethod
+    def open(cls, url: str | Path, mode: Literal["r", "r+", "a"] = "r") -> Bundle:
+        """Open an existing bundle: a folder, an fsspec URL, or a ``.zip`` made by :meth:`export_zip`."""
+        url = str(url)
+        try:
+            if url.endswith(".zip"):
+                if mode != "r":
+                    raise BundleError(f"{url}: zip bundles are read-only")
+                group = zarr.open_group(zarr.storage.ZipStore(url, mode="r"), mode="r")
+            else:
+                group = zarr.open_group(url, mode=mode)
+        except (FileNotFoundError, zarr.errors.GroupNotFoundError, zipfile.BadZipFile) as err:
+            raise BundleError(f"{url}: not a scene bundle ({err})") from None
+        version = group.attrs.get("schema_version")
+        if version != SCHEMA_VERSION:
+            raise BundleError(f"{url}: schema_version {version!r}, this Sparis reads {SCHEMA_VERSION}")
+        return cls(group, url)
+
+    # --- stages ------------------------------------------------------------------------------------
+
+    @property
+    def stages(self) -> dict[str, dict[str, Any]]:
+        return dict(_attr(self.group, "stages", {}))
+
+    def status(self, stage: str) -> str:
+        """``"complete"``, ``"running"`` (started, not finished: interrupted or running) or ``"missing"``."""
+        return self.stages.get(stage, {}).get("status", "missing")
+
+    def is_complete(self, stage: str) -> bool:
+        return self.status(stage) == "complete"
+
+    def _set_stage(self, stage: str, record: dict[str, Any]) -> None:
+        stages = self.stages
+        stages[stage] = record
+        self.group.attrs["stages"] = cast(Any, stages)
+
+    @contextlib.contextmanager
+    def stage(self, name: str, **info: Any) -> Iterator[zarr.Group]:
+        """Run a stage: its group is emptied, the stage marked running, and marked complete only at the end.
+
+        Later stages depend on this one, so they are marked stale (their records removed) when it re-runs.
+        """
+        if name not in STAGES:
+            raise ValueError(f"unknown stage {name!r}; stages are {STAGES}")
+        if name in self.group:
+            del self.group[name]
+        later = STAGES[STAGES.index(name) + 1 :]
+        stages = {k: v for k, v in self.stages.items() if k not in later}
+        stages[name] = {"status": "running", "started": _now(), **info}
+        self.group.attrs["stages"] = cast(Any, stages)
+        group = self.group.create_group(name)
+        yield group
+        record = self.stages[name]
+        record.update(status="complete", finished=_now())
+        self._set_stage(name, record)
+
+    def require(self, stage: str) -> zarr.Group:
+        if not self.is_complete(stage):
+            raise BundleError(f"{self.url}: stage {stage!r} is {self.status(stage)}; run it first")
+        group = self.group[stage]
+        assert isinstance(group, zarr.Group)
+        return group
+
+    # --- typed accessors ---------------------------------------------------------------------------
+
+    @property
+    def names(self) -> list[str]:
+        return list(_attr(self.require("input"), "names"))
+
+    @property
+    def num_views(self) -> int:
+        return len(self.names)
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        """``(width, height)`` in pixels."""
+        group = self.require("input")
+        return int(_attr(group, "width")), int(_attr(group, "height"))
+
+    def image(self, view: int) -> np.ndarray:
+        """``(H, W, 3)`` uint8 RGB of one view (undistorted)."""
+        return np.asarray(_array(self.require("input"), "rgb")[view])
+
+    @property
+    def K(self) -> np.ndarray:
+        """``(V, 3, 3)`` intrinsics (pixels, after undistortion)."""
+        return np.asarray(_array(self.require("input"), "K")[:])
+
+    @property
+    def c2w(self) -> np.ndarray:
+        """``(V, 4, 4)`` camera-to-world poses in the input world frame (OpenCV axes, metres)."""
+        return np.asarray(_array(self.require("input"), "c2w")[:])
+
+    def extra(self, name: str, view: int | None = None) -> np.ndarray | None:
+        """An optional input array (``depth``, ``normals``, ``mask``) for one view or all; None if absent."""
+        group = self.require("input")
+        if name not in group:
+            return None
+        arr = _array(group, name)
+        return np.asarray(arr[view] if view is not None else arr[:])
+
+    def gt_mesh(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """``(vertices (N, 3), faces (M, 3))`` of the GT mesh in the input world frame, if one was given."""
+        group = self.require("input")
+        if "gt_vertices" not in group:
+            return None
+        return np.asarray(_array(group, "gt_vertices")[:]), np.asarray(_array(group, "gt_faces")[:])
+
+    @property
+    def source(self) -> dict[str, Any]:
+        return dict(_attr(self.group, "source", {}))
+
+    @property
+    def world_from_normalised(self) -> np.ndarray:
+        """``(4, 4)`` normalised -> input world (set by the sampling stage from the selected cameras)."""
+        norm = _attr(self.group, "normalisation")
+        if norm is None:
+            raise BundleError(f"{self.url}: no normalisation yet; run the sampling stage")
+        return np.asarray(norm["world_from_normalised"], dtype=np.float64)
+
+    def sampling(self) -> Sampling:
+        g = self.require("sampling")
+        return Sampling(
+            method=str(_attr(g, "method")),
+            selected=np.asarray(_array(g, "selected")[:]),
+            scores=np.asarray(_array(g, "scores")[:]),
+            partner=np.asarray(_array(g, "partner")[:]),
+            overlap=np.asarray(_array(g, "overlap")[:]),
+        )
+
+    # --- export ------------------------------------------------------------------------------------
+
+    def export_zip(self, path: str | Path) -> Path:
+        """Write the whole bundle as one zip file (readable again with :meth:`open`)."""
+        fs, root = fsspec.core.url_to_fs(self.url)
+        root = root.rstrip("/")
+        path = Path(path)
+        with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_STORED) as zf:
+            for file in sorted(fs.find(root)):
+                zf.writestr(file[len(root) + 1 :], fs.cat_file(file))
+        return path
+
+    def summary(self) -> dict[str, Any]:
+        """A plain-data summary for humans and the service (views, resolution, stages, metrics)."""
+        out: dict[str, Any] = {"url": self.url, "schema_version": SCHEMA_VERSION, "stages": {}}
+        for name in STAGES:
+            out["stages"][name] = self.status(name)
+        if self.is_complete("input"):
+            out["views"] = self.num_views
+            out["resolution"] = list(self.image_size)
+            out["source_format"] = self.source.get("format")
+            out["extras"] = [n for n in ("depth", "normals", "mask") if n in self.require("input")]
+            out["gt_mesh"] = self.gt_mesh() is not None
+        if self.is_complete("sampling"):
+            s = self.sampling()
+            out["sampling"] = {"method": s.method, "selected": s.selected.tolist()}
+        if self.is_complete("metrics"):
+            out["metrics"] = dict(_attr(self.require("metrics"), "values", {}))
+        return out
+
+
+def _exists(url: str) -> bool:
+    fs, root = fsspec.core.url_to_fs(url)
+    return bool(fs.exists(root.rstrip("/") + "/zarr.json"))
+
+
+def write_array(group: zarr.Group, name: str, data: np.ndarray, per_view: bool = False) -> zarr.Array:
+    """Store ``data`` under ``name``; per-view arrays are chunked one view per chunk."""
+    data = np.ascontiguousarray(data)
+    if per_view and data.ndim >= 1 and len(data):
+        return group.create_array(name, data=data, chunks=(1, *data.shape[1:]))
+    if data.size == 0:  # zarr cannot chunk an empty axis automatically
+        return group.create_array(name, data=data, chunks=tuple(max(1, n) for n in data.shape))
+    return group.create_array(name, data=data)

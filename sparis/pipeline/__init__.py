@@ -1,0 +1,1 @@
+"""The stages a job runs; each reads earlier groups of the scene bundle and writes its own."""
