@@ -1,8 +1,9 @@
 """``make demo``: the best end-to-end path the project has so far.
 
-Today that is the data layer: it generates the default toy room (20 views at 624 x 468, seed 7) with its
-ground truth and checks it. Matching, priors, training, meshing, metrics and the job service land with
-their issues; this module then becomes toy scene -> ``sparis serve`` -> client -> mesh and metrics.
+Today that is the data layer: it generates the default toy room (20 views at 624 x 468, seed 7) with
+its ground truth, imports it and writes the scene bundle. Matching, priors, training, meshing, metrics
+and the job service land with their issues; this module then becomes toy scene -> ``sparis serve`` ->
+client -> mesh and metrics.
 """
 
 from __future__ import annotations
@@ -12,27 +13,30 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
-from sparis.data.formats.native import read_native
+from sparis.data.bundle import Bundle
+from sparis.data.importers import load_dataset
+from sparis.data.sampling import SamplingConfig
 from sparis.data.toy.export import write_toy_dataset
 from sparis.data.toy.scene import make_room
+from sparis.pipeline.stages import run_input, run_sampling
 
 
-def main(out: Path = Path("out/demo/room")) -> int:
-    print("sparis demo: generating the toy room (reconstruction stages are not built yet)", file=sys.stderr)
+def main(out: Path = Path("out/demo")) -> int:
+    print("sparis demo: toy room -> scene bundle (reconstruction stages are not built yet)", file=sys.stderr)
     start = time.perf_counter()
-    dataset = write_toy_dataset(make_room(seed=7, views=20), out)
+    write_toy_dataset(make_room(seed=7, views=20), out / "room")
+    dataset = load_dataset(out / "room")
+    bundle = Bundle.create(out / "scene.zarr", overwrite=True)
+    run_input(bundle, dataset)
+    run_sampling(bundle, SamplingConfig())
     seconds = time.perf_counter() - start
-    back = read_native(out)
-    depths = np.stack([np.load(out / f.depth) for f in back.frames if f.depth])
+    depths = bundle.extra("depth")
+    assert depths is not None
     print(
         json.dumps(
             {
-                "dataset": str(out),
-                "views": len(back.frames),
-                "resolution": [back.frames[0].width, back.frames[0].height],
-                "gt_mesh": str(out / dataset.gt_mesh) if dataset.gt_mesh else None,
+                "dataset": str(out / "room"),
+                "bundle": bundle.summary(),
                 "depth_range_m": [round(float(depths[depths > 0].min()), 3), round(float(depths.max()), 3)],
                 "seconds": round(seconds, 2),
                 "next": "the reconstruction pipeline (issues 4-7) will turn this into a mesh and metrics",
