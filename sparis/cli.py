@@ -106,6 +106,57 @@ def _cmd_info(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_priors(args: argparse.Namespace) -> int:
+    from sparis.data.bundle import Bundle, BundleError
+    from sparis.pipeline.stages import export_prior_points, run_matches, run_priors
+    from sparis.priors.build import PriorConfig
+    from sparis.priors.matching import MatcherConfig, MatcherUnavailable
+
+    matcher = MatcherConfig(
+        backend=args.matcher,
+        xfeat_matcher=args.xfeat_matcher,
+        max_keypoints=args.max_keypoints,
+        onnx_model=args.onnx_model,
+        refine=not args.no_refine,
+        device=args.device,
+    )
+    config = PriorConfig(
+        matcher=matcher,
+        epipolar_variant=args.epipolar_weight,
+        use_angular_filter=not args.no_angular_filter,
+    )
+    try:
+        bundle = Bundle.open(args.bundle, mode="a")
+        run_matches(bundle, config, progress=_progress("matching") if args.progress else None)
+        summary = run_priors(bundle, config)
+        if args.export_points:
+            export_prior_points(bundle, Path(args.export_points))
+    except (BundleError, MatcherUnavailable) as err:
+        raise CliError(str(err)) from None
+    stats = bundle.group["priors"].attrs["view_stats"]
+    if args.json:
+        print(json.dumps({"summary": summary, "views": stats}))
+        return 0
+    print(f"{'view':>5} {'source':>6} {'filter':>6} {'pixels':>7} {'angle':>7} {'err med':>8} {'err p90':>8}")
+    for row in stats:  # type: ignore[union-attr]
+        med, p90 = row.get("gt_rel_error_median"), row.get("gt_rel_error_p90")
+        print(
+            f"{row['view']:>5} {row['source']:>6} {'ok' if row['angular_filter_passed'] else 'fallbk':>6} "
+            f"{row['prior_pixels']:>7} {row['median_angle_deg'] or 0:>6.1f}d "
+            f"{'' if med is None else f'{100 * med:.2f}%':>8} {'' if p90 is None else f'{100 * p90:.2f}%':>8}"
+        )
+    print(json.dumps(summary))
+    return 0
+
+
+def _progress(stage: str):
+    def report(done: int, total: int) -> None:
+        end = "\n" if done == total else ""
+        print(f"\r{stage}: {done}/{total}", end=end, file=sys.stderr, flush=True)
+
+    return report
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sparis", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -145,6 +196,35 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bundle.add_argument("--overwrite", action="store_true", help="replace an existing bundle")
     bundle.set_defaults(run=_cmd_bundle)
+
+    priors = sub.add_parser("priors", help="match views and build the triangulated depth priors of a bundle")
+    priors.add_argument("bundle", help="SCENE.zarr written by 'sparis bundle'")
+    priors.add_argument(
+        "--matcher", choices=["xfeat", "sift", "onnx"], default="xfeat", help="matcher backend"
+    )
+    priors.add_argument(
+        "--xfeat-matcher",
+        choices=["guided", "lighterglue", "star"],
+        default="guided",
+        help="how XFeat features are matched",
+    )
+    priors.add_argument(
+        "--max-keypoints", type=_positive("--max-keypoints", 16), default=4096, help="features per image"
+    )
+    priors.add_argument("--onnx-model", default=None, help="dense matcher model for --matcher onnx")
+    priors.add_argument("--no-refine", action="store_true", help="skip the sub-pixel refinement of matches")
+    priors.add_argument(
+        "--epipolar-weight",
+        choices=["code", "paper"],
+        default="code",
+        help="epipolar weight variant (docs/priors.md)",
+    )
+    priors.add_argument("--no-angular-filter", action="store_true", help="source = most matches (ablation)")
+    priors.add_argument("--export-points", default=None, help="write the prior points as PLY (world, metres)")
+    priors.add_argument("--device", default="cpu", help="torch device for learned matchers")
+    priors.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    priors.add_argument("--progress", action="store_true", help="show matching progress on stderr")
+    priors.set_defaults(run=_cmd_priors)
 
     info = sub.add_parser("info", help="summarise a scene bundle")
     info.add_argument("bundle", help="SCENE.zarr, an fsspec URL or an exported .zip")

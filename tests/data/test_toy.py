@@ -69,7 +69,7 @@ def test_furniture_count_in_range():
         scene = make_room(seed=seed, views=1, width=16, height=16)
         # A table is one piece made of a top, four legs and a ball; count pieces by footprint.
         pieces = (
-            sum(1 for s in scene.surfaces if s.label not in ("room", "table"))
+            sum(1 for s in scene.surfaces if s.label not in ("room", "table", "picture"))
             + sum(1 for s in scene.surfaces if s.label == "table") // 6
         )
         assert 5 <= pieces <= 15

@@ -80,7 +80,7 @@ def _wall_materials(rng: np.random.Generator) -> tuple[Material, ...]:
     textured = [
         Material("brick", tile_m=1.6, tint=(0.9, 0.55, 0.45)),
         Material("noise:5", tile_m=2.0, tint=(0.7, 0.8, 0.9)),
-        Material("text", tile_m=1.5, tint=(0.9, 0.9, 0.8), contrast=0.6),
+        Material("text", tile_m=1.5, tint=(0.9, 0.9, 0.8)),
         Material("moon", tile_m=2.0, tint=(0.9, 0.85, 0.75)),
     ]
     rng.shuffle(textured)
@@ -115,6 +115,34 @@ def _object_material(rng: np.random.Generator) -> Material:
     return Material(str(name), tile_m=float(rng.uniform(0.5, 1.0)), tint=tint)
 
 
+def _wall_point(size: np.ndarray, wall: int, depth: float, along: float) -> tuple[float, float]:
+    """Floor position ``depth`` metres from wall ``wall`` (0: x=0, 1: x=W, 2: y=0, 3: y=D), ``along`` it."""
+    if wall == 0:
+        return depth, along
+    if wall == 1:
+        return size[0] - depth, along
+    if wall == 2:
+        return along, depth
+    return along, size[1] - depth
+
+
+def _pictures(rng: np.random.Generator, size: np.ndarray, walls: list[int]) -> list[Surface]:
+    """Two pictures on each of ``walls`` (the painted ones): bare walls are rare in real rooms, and a
+    view of nothing but paint gives any matcher nothing to hold on to."""
+    out = []
+    for wall in walls:
+        length = size[1] if wall < 2 else size[0]
+        for half in (0, 1):
+            w, h = rng.uniform(0.5, 0.9), rng.uniform(0.4, 0.7)
+            along = rng.uniform(half * length / 2 + w / 2 + 0.1, (half + 1) * length / 2 - w / 2 - 0.1)
+            x, y = _wall_point(size, wall, 0.012, along)
+            yaw = 0.0 if wall < 2 else math.pi / 2
+            box = Box((x, y, rng.uniform(1.0, 1.8)), (0.012, w / 2, h / 2), yaw)
+            photo = str(rng.choice(["astronaut", "coffee", "chelsea", "rocket", "hubble_deep_field"]))
+            out.append(Surface(box, (Material(photo, tile_m=max(w, h)),), "picture"))
+    return out
+
+
 def _furniture(rng: np.random.Generator, size: np.ndarray, count: int, band: float) -> list[Surface]:
     """Pieces along the walls, none overlapping and none in the central free zone of the camera walk."""
     out: list[Surface] = []
@@ -131,13 +159,7 @@ def _furniture(rng: np.random.Generator, size: np.ndarray, count: int, band: flo
         mat = _object_material(rng)
 
         def at(depth: float, along: float = along, wall: int = wall) -> tuple[float, float]:
-            if wall == 0:
-                return depth, along
-            if wall == 1:
-                return size[0] - depth, along
-            if wall == 2:
-                return along, depth
-            return along, size[1] - depth
+            return _wall_point(size, wall, depth, along)
 
         yaw = 0.0 if wall < 2 else math.pi / 2
         if kind == "frame":  # a picture on the wall: thin, never on the floor
@@ -237,7 +259,7 @@ def camera_walk(
         heading = a + rng.normal(0, math.radians(8))
         look = np.array([math.cos(heading), math.sin(heading)])
         target_xy = pos + look * 2.0
-        target_z = rng.uniform(0.5, 1.1)
+        target_z = rng.uniform(0.3, 0.9)
         eye = torch.tensor([pos[0], pos[1], heights[k]], dtype=torch.float64)
         target = torch.tensor([target_xy[0], target_xy[1], target_z], dtype=torch.float64)
         poses.append(look_at(eye, target, torch.tensor(UP, dtype=torch.float64)).numpy())
@@ -260,8 +282,11 @@ def make_room(
     rng = np.random.default_rng(seed)
     size = np.array([rng.uniform(3.0, 6.0), rng.uniform(3.0, 6.0), rng.uniform(2.5, 3.0)])
     band = min(1.0, 0.3 * size[:2].min())
-    surfaces = [Surface(Room(tuple(size)), _wall_materials(rng), "room")]
+    walls = _wall_materials(rng)
+    surfaces = [Surface(Room(tuple(size)), walls, "room")]
     surfaces += _furniture(rng, size, int(rng.integers(5, 16)), band)
+    # Room faces 2-5 are the walls 0-3 of _wall_point.
+    surfaces += _pictures(rng, size, [k for k, m in enumerate(walls[2:]) if m.texture.startswith("paint")])
     free = np.maximum(size[:2] / 2 - band - 0.5, 0.15)
     c2w = camera_walk(rng, size, views, free)
     exposure = None

@@ -68,8 +68,8 @@ def texture_image(name: str) -> np.ndarray:
     kind, _, arg = name.partition(":")
     if kind == "noise":
         seed = int(arg or 0)
-        rgb = np.stack([_noise(seed * 3 + c, octaves=7, falloff=0.8) for c in range(3)], axis=-1)
-        grey = _noise(seed * 3 + 99, octaves=7, falloff=0.8)[..., None]
+        rgb = np.stack([_noise(seed * 3 + c, octaves=8, falloff=1.0) for c in range(3)], axis=-1)
+        grey = _noise(seed * 3 + 99, octaves=8, falloff=1.0)[..., None]
         img = 0.6 * grey + 0.4 * rgb
     elif kind == "paint":
         seed = int(arg or 0)

@@ -1,0 +1,235 @@
+"""Prior building: match view pairs, filter and weight matches with the known poses, triangulate them,
+pick one source view per reference view, and collect the per-pixel depth priors the losses read."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+import torch
+
+from sparis.geometry.camera import backproject, camera_rays, project
+from sparis.geometry.epipolar import fundamental_from_poses, symmetric_epipolar_distance
+from sparis.geometry.transforms import transform_points
+from sparis.geometry.triangulation import triangulate_midpoint
+from sparis.priors.angular import angular_score, choose_source
+from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
+from sparis.priors.weights import epipolar_weight
+
+D = torch.float64
+
+
+@dataclass(frozen=True)
+class PriorConfig:
+    """How priors are built from matches (defaults follow the paper and the authors' code)."""
+
+    matcher: MatcherConfig = field(default_factory=MatcherConfig)  #: the matcher and its settings
+    all_pairs_up_to: int = 8  #: match every pair when there are at most this many views
+    neighbours: int = 6  #: otherwise match each view with its most overlapping views
+    max_epipolar_px: float = 2.0  #: drop matches farther than this from their epipolar lines
+    epipolar_variant: str = "code"  #: epipolar weight: code (symmetric distance) | paper (Sampson)
+    gamma: float = 0.1  #: epipolar weight sharpness (paper gamma)
+    angular_eps: float = 0.001  #: angular filter threshold (paper epsilon)
+    use_angular_filter: bool = True  #: False: the source is the view with most matches (ablation)
+    min_angle_deg: float = 1.0  #: reject triangulations with rays closer to parallel than this
+    max_reprojection_px: float = 1.5  #: reject triangulated points that reproject farther than this
+    scene_bound: float = 2.0  #: reject points outside this half-size cube of the normalised frame
+
+
+@dataclass
+class PairMatches:
+    """Matches of views ``a < b`` (bundle view indices) that passed the epipolar filter."""
+
+    a: int
+    b: int
+    xy_a: np.ndarray  #: (N, 2) float32 pixels in view a
+    xy_b: np.ndarray  #: (N, 2) float32 pixels in view b
+    certainty: np.ndarray  #: (N,) float32
+    weight: np.ndarray  #: (N,) float32 epipolar weight
+    raw: int  #: matches the matcher returned before the epipolar filter
+
+
+@dataclass
+class ViewPriors:
+    """Depth priors of one reference view from its chosen source view."""
+
+    view: int
+    source: int
+    passed: bool  #: the angular filter accepted the source (else: fallback to most matches)
+    score: float  #: angular score S(view, source)
+    pixel: np.ndarray  #: (N, 2) float32 pixels in the reference view
+    pixel_src: np.ndarray  #: (N, 2) float32 matched pixels in the source view
+    depth: np.ndarray  #: (N,) float32 z-depth in the reference camera, metres
+    depth_src: np.ndarray  #: (N,) float32 z-depth in the source camera, metres
+    certainty: np.ndarray  #: (N,) float32
+    weight: np.ndarray  #: (N,) float32
+    angle_deg: np.ndarray  #: (N,) float32 triangulation angle
+    candidates: dict[int, tuple[float, int]] = field(default_factory=dict)  #: view -> (S, H)
+
+
+def select_pairs(views: Sequence[int], overlap: np.ndarray, config: PriorConfig) -> list[tuple[int, int]]:
+    """Unordered view pairs to match: all pairs for small sets, else each view's best-overlapping views.
+
+    Args:
+        views: bundle indices of the views in use; overlap: ``(V, V)`` over all bundle views.
+    """
+    views = list(views)
+    if len(views) <= config.all_pairs_up_to:
+        return [(a, b) for i, a in enumerate(views) for b in views[i + 1 :]]
+    sym = np.minimum(overlap, overlap.T)
+    pairs = set()
+    for a in views:
+        others = sorted((v for v in views if v != a), key=lambda v: -sym[a, v])
+        for b in others[: config.neighbours]:
+            pairs.add((min(a, b), max(a, b)))
+    return sorted(pairs)
+
+
+def _t(x: np.ndarray) -> torch.Tensor:
+    return torch.as_tensor(np.asarray(x, dtype=np.float64))
+
+
+def match_pairs(
+    images: Callable[[int], np.ndarray],
+    pairs: Sequence[tuple[int, int]],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    matcher: Matcher,
+    config: PriorConfig,
+    progress: Callable[[int, int], None] | None = None,
+) -> list[PairMatches]:
+    """Match each pair, drop matches off their epipolar lines, and weight the rest."""
+    needed = sorted({v for p in pairs for v in p})
+    feats, grey = {}, {}
+    for v in needed:
+        image = images(v)
+        feats[v] = matcher.features(image)
+        if config.matcher.refine:
+            grey[v] = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
+    out = []
+    for n, (a, b) in enumerate(pairs):
+        F = fundamental_from_poses(_t(K[a]), _t(c2w[a]), _t(K[b]), _t(c2w[b]))
+        m = matcher.match(feats[a], feats[b], F.numpy())
+        if config.matcher.refine:
+            m = refine_subpixel(
+                grey[a], grey[b], m, config.matcher.refine_window, config.matcher.refine_max_shift
+            )
+        xa, xb = _t(m.xy_a), _t(m.xy_b)
+        keep = (
+            (symmetric_epipolar_distance(F, xa, xb) <= config.max_epipolar_px).numpy()
+            if len(xa)
+            else np.zeros(0, bool)
+        )
+        w = epipolar_weight(F, xa[keep], xb[keep], config.epipolar_variant, config.gamma).numpy()
+        out.append(
+            PairMatches(
+                a,
+                b,
+                m.xy_a[keep],
+                m.xy_b[keep],
+                m.certainty[keep],
+                w.astype(np.float32),
+                raw=len(m.certainty),
+            )
+        )
+        if progress:
+            progress(n + 1, len(pairs))
+    return out
+
+
+def _oriented(pm: PairMatches, ref: int) -> tuple[np.ndarray, np.ndarray]:
+    return (pm.xy_a, pm.xy_b) if pm.a == ref else (pm.xy_b, pm.xy_a)
+
+
+def build_view_priors(
+    views: Sequence[int],
+    matches: Sequence[PairMatches],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    world_from_normalised: np.ndarray,
+    config: PriorConfig,
+) -> list[ViewPriors]:
+    """For each reference view: choose its source (angular filter), triangulate, filter, collect priors."""
+    by_view: dict[int, list[PairMatches]] = {v: [] for v in views}
+    for pm in matches:
+        by_view[pm.a].append(pm)
+        by_view[pm.b].append(pm)
+    to_norm = _t(np.linalg.inv(world_from_normalised))
+    out = []
+    for ref in views:
+        candidates: dict[int, tuple[float, int]] = {}
+        for pm in by_view[ref]:
+            other = pm.b if pm.a == ref else pm.a
+            x_ref, x_src = _oriented(pm, ref)
+            _, d_ref = camera_rays(_t(K[ref]), _t(c2w[ref]), _t(x_ref))
+            _, d_src = camera_rays(_t(K[other]), _t(c2w[other]), _t(x_src))
+            s = float(angular_score(d_ref, d_src, _t(pm.certainty)))
+            candidates[other] = (s, len(pm.certainty))
+        if not candidates:
+            continue
+        scores = {i: s for i, (s, _) in candidates.items()}
+        counts = {i: h for i, (_, h) in candidates.items()}
+        eps = config.angular_eps if config.use_angular_filter else -math.inf
+        source, passed = choose_source(scores, counts, eps)
+        pm = next(p for p in by_view[ref] if source in (p.a, p.b))
+        x_ref, x_src = _oriented(pm, ref)
+        out.append(
+            _triangulate(
+                ref, source, passed, scores[source], x_ref, x_src, pm, K, c2w, to_norm, config, candidates
+            )
+        )
+    return out
+
+
+def _triangulate(
+    ref, src, passed, score, x_ref, x_src, pm, K, c2w, to_norm, config, candidates
+) -> ViewPriors:
+    Kr, Tr, Ks, Ts = _t(K[ref]), _t(c2w[ref]), _t(K[src]), _t(c2w[src])
+    xr, xs = _t(x_ref), _t(x_src)
+    tri = triangulate_midpoint(
+        *camera_rays(Kr, Tr, xr), *camera_rays(Ks, Ts, xs), min_angle_rad=math.radians(config.min_angle_deg)
+    )
+    uv_r, z_r = project(Kr, Tr, tri.points)
+    uv_s, z_s = project(Ks, Ts, tri.points)
+    reproj = torch.maximum((uv_r - xr).norm(dim=-1), (uv_s - xs).norm(dim=-1))
+    inside = transform_points(to_norm, tri.points).abs().amax(-1) <= config.scene_bound
+    a = torch.nn.functional.normalize(Tr[:3, 3] - tri.points, dim=-1)
+    b = torch.nn.functional.normalize(Ts[:3, 3] - tri.points, dim=-1)
+    angle = torch.rad2deg(torch.acos((a * b).sum(-1).clamp(-1, 1)))
+    ok = tri.valid & (reproj <= config.max_reprojection_px) & inside & (z_r > 0) & (z_s > 0)
+    ok &= angle >= config.min_angle_deg
+    k = ok.numpy()
+    f32 = np.float32
+    return ViewPriors(
+        view=ref,
+        source=src,
+        passed=passed,
+        score=score,
+        pixel=x_ref[k].astype(f32),
+        pixel_src=x_src[k].astype(f32),
+        depth=z_r.numpy()[k].astype(f32),
+        depth_src=z_s.numpy()[k].astype(f32),
+        certainty=pm.certainty[k],
+        weight=pm.weight[k],
+        angle_deg=angle.numpy()[k].astype(f32),
+        candidates=candidates,
+    )
+
+
+def prior_errors(priors: ViewPriors, gt_depth: np.ndarray) -> np.ndarray:
+    """Relative z-depth error of each prior against a GT depth map (nearest pixel); NaN where GT is 0."""
+    h, w = gt_depth.shape
+    cols = np.clip(np.round(priors.pixel[:, 0]).astype(int), 0, w - 1)
+    rows = np.clip(np.round(priors.pixel[:, 1]).astype(int), 0, h - 1)
+    gt = gt_depth[rows, cols].astype(np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(gt > 0, np.abs(priors.depth - gt) / gt, np.nan)
+
+
+def view_points_world(priors: ViewPriors, K: np.ndarray, c2w: np.ndarray) -> np.ndarray:
+    """``(N, 3)`` world points of a view's priors (pixel lifted by its z-depth), metres."""
+    pts = backproject(_t(K[priors.view]), _t(c2w[priors.view]), _t(priors.pixel), _t(priors.depth))
+    return pts.numpy()
