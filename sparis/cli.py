@@ -133,12 +133,12 @@ def _cmd_priors(args: argparse.Namespace) -> int:
             export_prior_points(bundle, Path(args.export_points))
     except (BundleError, MatcherUnavailable) as err:
         raise CliError(str(err)) from None
-    stats = bundle.group["priors"].attrs["view_stats"]
+    stats: list[dict] = list(bundle.group["priors"].attrs["view_stats"])  # type: ignore[arg-type]
     if args.json:
         print(json.dumps({"summary": summary, "views": stats}))
         return 0
     print(f"{'view':>5} {'source':>6} {'filter':>6} {'pixels':>7} {'angle':>7} {'err med':>8} {'err p90':>8}")
-    for row in stats:  # type: ignore[union-attr]
+    for row in stats:
         med, p90 = row.get("gt_rel_error_median"), row.get("gt_rel_error_p90")
         print(
             f"{row['view']:>5} {row['source']:>6} {'ok' if row['angular_filter_passed'] else 'fallbk':>6} "

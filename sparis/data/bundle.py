@@ -58,6 +58,16 @@ def _attr(node: zarr.Group | zarr.Array, key: str, default: Any = None) -> Any:
     return cast(Any, node.attrs.get(key, default))
 
 
+def read_array(group: zarr.Group, name: str) -> np.ndarray:
+    """The whole array ``name`` of a bundle group, as numpy."""
+    return np.asarray(_array(group, name)[:])
+
+
+def read_attr(node: zarr.Group | zarr.Array, key: str, default: Any = None) -> Any:
+    """An attribute of a bundle group or array (plain JSON data)."""
+    return _attr(node, key, default)
+
+
 def _now() -> str:
     return dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
 

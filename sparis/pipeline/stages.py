@@ -12,7 +12,7 @@ import cv2
 import numpy as np
 import trimesh
 
-from sparis.data.bundle import Bundle, write_array
+from sparis.data.bundle import Bundle, read_array, read_attr, write_array
 from sparis.data.dataset import Dataset, Frame
 from sparis.data.errors import DatasetError, resolve_inside
 from sparis.data.formats.normals import read_normal_png
@@ -186,10 +186,10 @@ def _cat(arrays: list[np.ndarray], empty_shape: tuple[int, ...]) -> np.ndarray:
 
 def read_matches(bundle: Bundle) -> list[PairMatches]:
     g = bundle.require("matches")
-    pairs, offsets = np.asarray(g["pairs"][:]), np.asarray(g["offsets"][:])
-    xy_a, xy_b = np.asarray(g["xy_a"][:]), np.asarray(g["xy_b"][:])
-    cert, weight = np.asarray(g["certainty"][:]), np.asarray(g["weight"][:])
-    raw = [s["raw"] for s in g.attrs["pair_stats"]]  # type: ignore[union-attr, index]
+    pairs, offsets = read_array(g, "pairs"), read_array(g, "offsets")
+    xy_a, xy_b = read_array(g, "xy_a"), read_array(g, "xy_b")
+    cert, weight = read_array(g, "certainty"), read_array(g, "weight")
+    raw = [s["raw"] for s in read_attr(g, "pair_stats")]
     out = []
     for n, (a, b) in enumerate(pairs):
         s = slice(offsets[n], offsets[n + 1])
@@ -269,25 +269,27 @@ def _prior_summary(stats: list[dict[str, Any]], errors: np.ndarray | None) -> di
 def read_priors(bundle: Bundle) -> list[ViewPriors]:
     """The per-view priors stored by :func:`run_priors` (candidates are not kept)."""
     g = bundle.require("priors")
-    arrays = {
-        name: np.asarray(g[name][:])
-        for name in ("pixel", "pixel_src", "depth", "depth_src", "certainty", "weight", "angle_deg")
-    }
-    offsets = np.asarray(g["offsets"][:])
-    stats = g.attrs["view_stats"]
+    names = ("pixel", "pixel_src", "depth", "depth_src", "certainty", "weight", "angle_deg")
+    arrays = {name: read_array(g, name) for name in names}
+    offsets = read_array(g, "offsets")
+    stats = read_attr(g, "view_stats")
     out = []
-    for n, (view, source) in enumerate(
-        zip(np.asarray(g["views"][:]), np.asarray(g["source"][:]), strict=True)
-    ):
+    for n, (view, source) in enumerate(zip(read_array(g, "views"), read_array(g, "source"), strict=True)):
         s = slice(offsets[n], offsets[n + 1])
-        row = stats[n]  # type: ignore[index]
+        part = {k: v[s] for k, v in arrays.items()}
         out.append(
             ViewPriors(
-                int(view),
-                int(source),
-                bool(row["angular_filter_passed"]),
-                float(row["score"]),
-                **{k: v[s] for k, v in arrays.items()},
+                view=int(view),
+                source=int(source),
+                passed=bool(stats[n]["angular_filter_passed"]),
+                score=float(stats[n]["score"]),
+                pixel=part["pixel"],
+                pixel_src=part["pixel_src"],
+                depth=part["depth"],
+                depth_src=part["depth_src"],
+                certainty=part["certainty"],
+                weight=part["weight"],
+                angle_deg=part["angle_deg"],
             )
         )
     return out

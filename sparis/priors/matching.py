@@ -134,7 +134,7 @@ class MatcherUnavailable(RuntimeError):
 class SiftMatcher:
     def __init__(self, config: MatcherConfig):
         self.config = config
-        self.sift = cv2.SIFT_create(nfeatures=config.max_keypoints)
+        self.sift = cv2.SIFT_create(nfeatures=config.max_keypoints)  # type: ignore[attr-defined]
         self.bf = cv2.BFMatcher(cv2.NORM_L2)
 
     def features(self, image: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -193,7 +193,7 @@ class XFeatMatcher:
         # It picks CUDA by itself when present; use the configured device instead.
         self.xfeat.dev = self.device
         self.xfeat.net.to(self.device)
-        self.glue = None
+        self.glue: Any = None
 
     def _tensor(self, image: np.ndarray) -> torch.Tensor:
         return torch.from_numpy(image).permute(2, 0, 1)[None].float().div(255.0).to(self.device)

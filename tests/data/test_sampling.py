@@ -34,6 +34,7 @@ def test_coverage_leaves_no_view_without_an_overlapping_partner(seed, k):
     for i, p in zip(sel, partner, strict=True):
         assert p in sel and p != i
         assert sym[i, p] >= config.min_overlap
-    # It spreads out: the chosen views span more of the walk than the same number of consecutive views.
-    spread = pose_distance(c2w)[np.ix_(sel, sel)].max()
-    assert spread > pose_distance(c2w)[:k, :k].max()
+    # It spreads out: every view of the walk is nearer (in pose) to a chosen view than it is to the
+    # nearest of the same number of consecutive views.
+    dist = pose_distance(c2w)
+    assert dist[:, sel].min(1).mean() < dist[:, :k].min(1).mean()

@@ -1,0 +1,126 @@
+import json
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+
+from sparis.cli import main
+from sparis.data.bundle import Bundle
+from sparis.data.importers import load_dataset
+from sparis.data.sampling import SamplingConfig
+from sparis.data.toy.export import write_toy_dataset
+from sparis.data.toy.scene import make_room
+from sparis.geometry.camera import backproject
+from sparis.pipeline.stages import read_priors, run_input, run_matches, run_priors, run_sampling
+from sparis.priors.build import PriorConfig, build_view_priors, select_pairs
+
+
+@pytest.fixture(scope="module")
+def priors_summary(room_bundle):
+    config = PriorConfig()
+    run_matches(room_bundle, config)
+    return run_priors(room_bundle, config)
+
+
+def test_every_view_gets_a_source_and_accurate_priors(room_bundle, priors_summary):
+    assert priors_summary["views"] == 20
+    assert priors_summary["min_prior_pixels"] >= 100  # 320 x 240 here; the benchmark checks 624 x 468
+    assert priors_summary["gt_rel_error_median"] < 0.01
+    assert priors_summary["gt_rel_error_p90"] < 0.03
+    stats = room_bundle.group["priors"].attrs["view_stats"]
+    pairs = {tuple(p) for p in np.asarray(room_bundle.group["matches"]["pairs"][:]).tolist()}
+    for row in stats:
+        assert row["source"] != row["view"]
+        assert (min(row["view"], row["source"]), max(row["view"], row["source"])) in pairs
+
+
+def test_stored_priors_are_consistent(room_bundle, priors_summary):
+    K, c2w = torch.from_numpy(room_bundle.K), torch.from_numpy(room_bundle.c2w)
+    for p in read_priors(room_bundle):
+        assert len(p.pixel) == len(p.depth) == len(p.weight) == len(p.pixel_src)
+        assert (p.depth > 0).all() and (p.depth_src > 0).all()
+        assert ((p.weight > 0) & (p.weight <= 1)).all() and (p.angle_deg >= 1.0).all()
+        # The reference and source pixels, lifted by their own depths, meet at the same point.
+        x_ref = backproject(
+            K[p.view], c2w[p.view], torch.from_numpy(p.pixel).double(), torch.from_numpy(p.depth).double()
+        )
+        x_src = backproject(
+            K[p.source],
+            c2w[p.source],
+            torch.from_numpy(p.pixel_src).double(),
+            torch.from_numpy(p.depth_src).double(),
+        )
+        assert np.median((x_ref - x_src).norm(dim=-1).numpy()) < 0.01
+
+
+def test_select_pairs():
+    overlap = np.eye(10) + 0.5 * (np.abs(np.subtract.outer(np.arange(10), np.arange(10))) == 1)
+    assert len(select_pairs(range(6), overlap, PriorConfig())) == 15
+    pairs = select_pairs(range(10), overlap, PriorConfig(all_pairs_up_to=4, neighbours=2))
+    assert (0, 1) in pairs and (4, 5) in pairs and all(a < b for a, b in pairs)
+    assert len(pairs) < 45
+
+
+def test_points_outside_the_scene_cube_are_rejected(room_bundle, priors_summary):
+    from sparis.pipeline.stages import read_matches
+
+    views = room_bundle.sampling().selected.tolist()
+    tiny = build_view_priors(
+        views,
+        read_matches(room_bundle),
+        room_bundle.K,
+        room_bundle.c2w,
+        room_bundle.world_from_normalised,
+        PriorConfig(scene_bound=0.05),
+    )
+    assert sum(len(p.depth) for p in tiny) == 0
+
+
+@pytest.fixture(scope="module")
+def duplicate_bundle(tmp_path_factory):
+    """Six views of a room plus a copy of view 0 shifted by 1 mm (view 6)."""
+    scene = make_room(seed=7, views=20, width=320, height=240)
+    shifted = scene.c2w[0].copy()
+    shifted[:3, 3] += shifted[:3, 0] * 0.001
+    scene.c2w = np.concatenate([scene.c2w[:6], shifted[None]])
+    root = tmp_path_factory.mktemp("dup")
+    write_toy_dataset(scene, root / "data")
+    bundle = Bundle.create(root / "scene.zarr")
+    run_input(bundle, load_dataset(root / "data"))
+    run_sampling(bundle, SamplingConfig())
+    run_matches(bundle, PriorConfig())
+    return bundle
+
+
+def test_angular_filter_never_picks_a_near_duplicate(duplicate_bundle):
+    run_priors(duplicate_bundle, PriorConfig())
+    stats = {row["view"]: row for row in duplicate_bundle.group["priors"].attrs["view_stats"]}
+    assert stats[0]["source"] != 6 and stats[6]["source"] != 0
+    assert stats[0]["angular_filter_passed"]
+    dup = stats[0]["candidates"]["6"]
+    assert (
+        dup["score"] <= 0.001 and dup["matches"] > stats[0]["candidates"][str(stats[0]["source"])]["matches"]
+    )
+    # Without the filter the duplicate, having the most matches, would be chosen (the ablation).
+    run_priors(duplicate_bundle, PriorConfig(use_angular_filter=False))
+    stats = {row["view"]: row for row in duplicate_bundle.group["priors"].attrs["view_stats"]}
+    assert stats[0]["source"] == 6
+
+
+def test_cli_priors_exports_points(room_bundle, tmp_path, capsys):
+    ply = tmp_path / "priors.ply"
+    assert main(["priors", room_bundle.url, "--matcher", "sift", "--export-points", str(ply), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["summary"]["views"] == 20 and len(out["views"]) == 20
+    cloud = trimesh.load(ply)
+    props = cloud.metadata["_ply_raw"]["vertex"]["data"].dtype.names
+    assert {"certainty", "weight", "view"} <= set(props)
+    assert len(cloud.vertices) == sum(v["prior_pixels"] for v in out["views"])
+    # The points lie on the GT surfaces (world frame, metres).
+    vertices, faces = room_bundle.gt_mesh()
+    gt = trimesh.Trimesh(vertices, faces, process=False)
+    _, dist, _ = trimesh.proximity.closest_point(gt, cloud.vertices[:300])
+    assert np.median(dist) < 0.02
+    assert main(["priors", room_bundle.url, "--matcher", "onnx"]) == 2
+    assert "--onnx-model" in capsys.readouterr().err
