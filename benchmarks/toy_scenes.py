@@ -8,15 +8,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import statistics
 import tempfile
 import time
 from pathlib import Path
 
-import torch
-
+from benchmarks.common import machine
 from sparis.data.toy.export import write_toy_dataset
 from sparis.data.toy.scene import make_room
 
@@ -53,11 +50,7 @@ def main() -> None:
                 "target_s": 30.0,
                 "scenes": rows,
                 "median_s": statistics.median(r["median_s"] for r in rows),
-                "machine": {
-                    "cpus": os.cpu_count(),
-                    "python": platform.python_version(),
-                    "torch": torch.__version__,
-                },
+                "machine": machine(),
             },
             indent=1,
         )

@@ -64,7 +64,8 @@ def _cmd_bundle(args: argparse.Namespace) -> int:
     from sparis.data.errors import DatasetError
     from sparis.data.importers import load_dataset
     from sparis.data.sampling import SamplingConfig
-    from sparis.pipeline.stages import run_input, run_sampling
+    from sparis.pipeline.ingest import run_input
+    from sparis.pipeline.views import run_sampling
 
     options = {"model": args.colmap_model} if args.colmap_model is not None else {}
     method = args.sampling or ("coverage" if args.views else "all")
@@ -108,7 +109,7 @@ def _cmd_info(args: argparse.Namespace) -> int:
 
 def _cmd_priors(args: argparse.Namespace) -> int:
     from sparis.data.bundle import Bundle, BundleError
-    from sparis.pipeline.stages import export_prior_points, run_matches, run_priors
+    from sparis.pipeline.priors import export_prior_points, run_matches, run_priors
     from sparis.priors.build import PriorConfig
     from sparis.priors.matching import MatcherConfig, MatcherUnavailable
 
@@ -128,7 +129,7 @@ def _cmd_priors(args: argparse.Namespace) -> int:
     try:
         bundle = Bundle.open(args.bundle, mode="a")
         run_matches(bundle, config, progress=_progress("matching") if args.progress else None)
-        summary = run_priors(bundle, config)
+        summary = run_priors(bundle, config, Path(args.normal_model) if args.normal_model else None)
         if args.export_points:
             export_prior_points(bundle, Path(args.export_points))
     except (BundleError, MatcherUnavailable) as err:
@@ -212,6 +213,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--max-keypoints", type=_positive("--max-keypoints", 16), default=4096, help="features per image"
     )
     priors.add_argument("--onnx-model", default=None, help="dense matcher model for --matcher onnx")
+    priors.add_argument(
+        "--normal-model",
+        default=None,
+        help="ONNX monocular normal estimator for normal priors (docs/priors.md)",
+    )
     priors.add_argument("--no-refine", action="store_true", help="skip the sub-pixel refinement of matches")
     priors.add_argument(
         "--epipolar-weight",

@@ -10,7 +10,7 @@ import pytest
 from sparis.data.bundle import Bundle
 from sparis.data.errors import DatasetError
 from sparis.data.importers import load_dataset
-from sparis.pipeline.stages import run_input
+from sparis.pipeline.ingest import run_input
 
 
 @pytest.fixture

@@ -5,7 +5,8 @@ from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
 from sparis.data.toy.export import write_toy_dataset
 from sparis.data.toy.scene import make_room
-from sparis.pipeline.stages import run_input, run_sampling
+from sparis.pipeline.ingest import run_input
+from sparis.pipeline.views import run_sampling
 
 
 @pytest.fixture(scope="session")

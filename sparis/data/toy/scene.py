@@ -1,8 +1,8 @@
 """Procedural toy rooms with exact ground truth, deterministic by seed.
 
-A scene is a box room (floor, walls, ceiling) with furniture along its walls and a camera walk through
-its middle: the capture a person makes turning around in a room, each view looking outwards at the
-walls and furniture, consecutive views overlapping. World frame: metres, z up, floor at z = 0.
+A scene is a box room (floor, walls, ceiling) with furniture along its walls and a camera walk around
+the room just inside the furniture: the capture a person makes walking round a room, each view looking
+across it at the far walls and furniture, consecutive views overlapping. World frame: metres, z up, floor at z = 0.
 """
 
 from __future__ import annotations
@@ -144,7 +144,7 @@ def _pictures(rng: np.random.Generator, size: np.ndarray, walls: list[int]) -> l
 
 
 def _furniture(rng: np.random.Generator, size: np.ndarray, count: int, band: float) -> list[Surface]:
-    """Pieces along the walls, none overlapping and none in the central free zone of the camera walk."""
+    """Pieces along the walls, none overlapping and none in the band the cameras walk in."""
     out: list[Surface] = []
     pieces = 0
     taken: list[tuple[np.ndarray, float]] = []  # footprint discs on the floor: centre, radius
@@ -241,13 +241,16 @@ def _furniture(rng: np.random.Generator, size: np.ndarray, count: int, band: flo
     return out
 
 
-def camera_walk(
-    rng: np.random.Generator, size: np.ndarray, views: int, free_radius: np.ndarray
-) -> np.ndarray:
-    """Hand-held-like cameras: a loop around the room centre, 1.2-1.7 m high, looking outwards and down.
+def camera_walk(rng: np.random.Generator, size: np.ndarray, views: int, ring: np.ndarray) -> np.ndarray:
+    """Hand-held-like cameras: a loop just inside the furniture, 1.2-1.7 m high, looking into the room.
 
+    Each camera looks across the room (through its middle, with some jitter) and down at the far side,
+    so consecutive views overlap much and see the scene from positions ``2 pi ring / views`` apart.
+
+    Args:
+        ring: ``(2,)`` semi-axes of the elliptical loop around the room centre, metres.
     Returns:
-        ``(views, 4, 4)`` c2w, OpenCV axes; consecutive views turn by ``360 / views`` degrees.
+        ``(views, 4, 4)`` c2w, OpenCV axes.
     """
     centre = size[:2] / 2
     phase = rng.uniform(0, 2 * math.pi)
@@ -255,11 +258,11 @@ def camera_walk(
     poses = []
     for k in range(views):
         a = phase + 2 * math.pi * k / views
-        pos = centre + free_radius * np.array([math.cos(a), math.sin(a)]) * 0.8
-        heading = a + rng.normal(0, math.radians(8))
+        pos = centre + ring * np.array([math.cos(a), math.sin(a)])
+        heading = a + math.pi + rng.normal(0, math.radians(10))
         look = np.array([math.cos(heading), math.sin(heading)])
-        target_xy = pos + look * 2.0
-        target_z = rng.uniform(0.3, 0.9)
+        target_xy = pos + look * (np.linalg.norm(pos - centre) + 0.4 * size[:2].min())
+        target_z = rng.uniform(0.4, 1.0)
         eye = torch.tensor([pos[0], pos[1], heights[k]], dtype=torch.float64)
         target = torch.tensor([target_xy[0], target_xy[1], target_z], dtype=torch.float64)
         poses.append(look_at(eye, target, torch.tensor(UP, dtype=torch.float64)).numpy())
@@ -281,14 +284,14 @@ def make_room(
         raise ValueError("need views >= 1 and images of at least 8 x 8 pixels")
     rng = np.random.default_rng(seed)
     size = np.array([rng.uniform(3.0, 6.0), rng.uniform(3.0, 6.0), rng.uniform(2.5, 3.0)])
-    band = min(1.0, 0.3 * size[:2].min())
+    band = min(1.0, 0.22 * size[:2].min())  # furniture stays within this distance of the walls
     walls = _wall_materials(rng)
     surfaces = [Surface(Room(tuple(size)), walls, "room")]
     surfaces += _furniture(rng, size, int(rng.integers(5, 16)), band)
     # Room faces 2-5 are the walls 0-3 of _wall_point.
     surfaces += _pictures(rng, size, [k for k, m in enumerate(walls[2:]) if m.texture.startswith("paint")])
-    free = np.maximum(size[:2] / 2 - band - 0.5, 0.15)
-    c2w = camera_walk(rng, size, views, free)
+    ring = np.maximum(size[:2] / 2 - band - 0.35, 0.3)  # cameras keep 0.35 m clear of the furniture
+    c2w = camera_walk(rng, size, views, ring)
     exposure = None
     if exposure_jitter > 0:
         exposure = np.exp(rng.normal(0, exposure_jitter, views))

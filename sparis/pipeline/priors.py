@@ -1,4 +1,4 @@
-"""Pipeline stages over a scene bundle: input, sampling, matches, priors. Later issues add the rest."""
+"""Stages ``matches`` and ``priors``: match view pairs, then build the per-view depth (and normal) priors."""
 
 from __future__ import annotations
 
@@ -8,17 +8,9 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-import cv2
 import numpy as np
-import trimesh
 
 from sparis.data.bundle import Bundle, read_array, read_attr, write_array
-from sparis.data.dataset import Dataset, Frame
-from sparis.data.errors import DatasetError, resolve_inside
-from sparis.data.formats.normals import read_normal_png
-from sparis.data.importers import read_image
-from sparis.data.sampling import SamplingConfig, sample_views
-from sparis.geometry.conventions import normalisation_from_camera_centres
 from sparis.priors.build import (
     PairMatches,
     PriorConfig,
@@ -31,124 +23,7 @@ from sparis.priors.build import (
 )
 from sparis.priors.export import write_points_ply
 from sparis.priors.matching import make_matcher
-
-
-def _undistort_maps(frame: Frame) -> tuple[np.ndarray, np.ndarray] | None:
-    if frame.distortion is None:
-        return None
-    return cv2.initUndistortRectifyMap(
-        frame.K, frame.distortion, None, frame.K, (frame.width, frame.height), cv2.CV_32FC1
-    )
-
-
-def read_depth(path: Path, depth_scale: float) -> np.ndarray:
-    """A z-depth map in metres from ``.npy`` (float, metres) or a 16-bit PNG (value / ``depth_scale``)."""
-    if path.suffix == ".npy":
-        try:
-            return np.load(path).astype(np.float32)
-        except (ValueError, OSError) as err:
-            raise DatasetError("invalid_field", f"not a readable .npy ({err})", file=path) from None
-    raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if raw is None or raw.ndim != 2:
-        raise DatasetError("unreadable_image", "not a single-channel depth image", file=path)
-    return raw.astype(np.float32) / np.float32(depth_scale)
-
-
-def load_mesh(path: Path) -> trimesh.Trimesh:
-    """A triangle mesh (PLY/OBJ/...) or a clear error."""
-    try:
-        mesh = trimesh.load(path, force="mesh")
-    except Exception as err:  # trimesh raises many kinds for bad files
-        raise DatasetError("invalid_field", f"cannot read mesh ({err})", file=path) from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise DatasetError("invalid_field", "no triangles in mesh", file=path)
-    return mesh
-
-
-def run_input(
-    bundle: Bundle, dataset: Dataset, gt_mesh: Path | None = None, max_pixels: int | None = None
-) -> None:
-    """Stage ``input``: decode, undistort and store images, cameras, optional extras and the GT mesh."""
-    frames = dataset.frames
-    w, h = frames[0].width, frames[0].height
-    with bundle.stage("input", views=len(frames)) as g:
-        rgb = g.create_array("rgb", shape=(len(frames), h, w, 3), dtype="uint8", chunks=(1, h, w, 3))
-        extras: dict[str, list[np.ndarray]] = {"depth": [], "normals": [], "mask": []}
-        for i, f in enumerate(frames):
-            maps = _undistort_maps(f)
-            img = read_image(dataset.root / f.image, max_pixels=max_pixels)
-            if img.shape[:2] != (h, w):
-                raise DatasetError(
-                    "image_size_mismatch",
-                    f"decoded {img.shape[1]}x{img.shape[0]}, expected {w}x{h}",
-                    file=dataset.root / f.image,
-                )
-            rgb[i] = img if maps is None else cv2.remap(img, *maps, cv2.INTER_LINEAR)
-            for kind, reader in (
-                ("depth", lambda p: read_depth(p, dataset.depth_scale)),
-                ("normals", read_normal_png),
-                ("mask", lambda p: (read_image(p)[..., 0] > 0).astype(np.uint8)),
-            ):
-                rel = getattr(f, "normal" if kind == "normals" else kind)
-                if rel is None:
-                    continue
-                arr = reader(resolve_inside(dataset.root, rel, file=dataset.root, field=f"{f.name}.{kind}"))
-                if arr.shape[:2] != (h, w):
-                    raise DatasetError(
-                        "image_size_mismatch",
-                        f"{kind} map is {arr.shape[1]}x{arr.shape[0]}, image is {w}x{h}",
-                        file=dataset.root / rel,
-                    )
-                extras[kind].append(arr if maps is None else cv2.remap(arr, *maps, cv2.INTER_NEAREST))
-        for kind, arrays in extras.items():
-            # An extra is kept only when every view has it, so per-view indexing stays simple.
-            if arrays and len(arrays) == len(frames):
-                write_array(g, kind, np.stack(arrays), per_view=True)
-        write_array(g, "K", np.stack([f.K for f in frames]))
-        write_array(g, "c2w", np.stack([f.c2w for f in frames]))
-        mesh_path = (
-            gt_mesh
-            if gt_mesh is not None
-            else (
-                resolve_inside(dataset.root, dataset.gt_mesh, file=dataset.root, field="gt_mesh")
-                if dataset.gt_mesh
-                else None
-            )
-        )
-        if mesh_path is not None:
-            mesh = load_mesh(Path(mesh_path))
-            write_array(g, "gt_vertices", np.asarray(mesh.vertices, dtype=np.float64))
-            write_array(g, "gt_faces", np.asarray(mesh.faces, dtype=np.int64))
-        g.attrs.update(
-            {
-                "names": [f.name for f in frames],
-                "files": [f.image for f in frames],
-                "width": w,
-                "height": h,
-                "undistorted": [f.distortion is not None for f in frames],
-            }
-        )
-        bundle.group.attrs["source"] = {**dataset.source, "root": str(dataset.root)}
-
-
-def run_sampling(bundle: Bundle, config: SamplingConfig) -> None:
-    """Stage ``sampling``: choose views, store the choice and its scores, and fix the normalisation."""
-    K, c2w = bundle.K, bundle.c2w
-    w, h = bundle.image_size
-    depth = bundle.extra("depth")
-    selected, scores, partner, overlap = sample_views(K, c2w, w, h, config, depth_maps=depth)
-    with bundle.stage("sampling", method=config.method) as g:
-        write_array(g, "selected", selected)
-        write_array(g, "scores", scores)
-        write_array(g, "partner", partner)
-        write_array(g, "overlap", overlap)
-        g.attrs.update({"method": config.method, "config": asdict(config)})
-        world_from_normalised = normalisation_from_camera_centres(c2w[selected, :3, 3])
-        bundle.group.attrs["normalisation"] = {
-            "world_from_normalised": world_from_normalised.tolist(),
-            "scale": float(1.0 / world_from_normalised[0, 0]),
-            "from": "camera centres of the selected views (MonoSDF)",
-        }
+from sparis.priors.normals import OnnxNormalEstimator
 
 
 def run_matches(
@@ -197,8 +72,9 @@ def read_matches(bundle: Bundle) -> list[PairMatches]:
     return out
 
 
-def run_priors(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
-    """Stage ``priors``: source views, triangulated depth priors and statistics (vs GT depth if present)."""
+def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = None) -> dict[str, Any]:
+    """Stage ``priors``: source views, triangulated depth priors and statistics (vs GT depth if present);
+    normal priors from ``normal_model`` (ONNX) for the selected views when given."""
     views = bundle.sampling().selected.tolist()
     start = time.perf_counter()
     priors = build_view_priors(
@@ -243,6 +119,17 @@ def run_priors(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
         ):
             write_array(g, name, _cat([getattr(p, name) for p in priors], shape))
         summary = _prior_summary(stats, np.concatenate(pooled) if pooled else None)
+        if normal_model is not None:
+            estimator = OnnxNormalEstimator(normal_model)
+            normals = np.stack([estimator.estimate(bundle.image(v)) for v in views])
+            write_array(g, "normals", normals.astype(np.float16), per_view=True)
+            g.attrs["normal_views"] = views
+        normal_source = (
+            "onnx"
+            if normal_model is not None
+            else ("input" if bundle.extra("normals", 0) is not None else "none")
+        )
+        summary["normal_source"] = normal_source
         g.attrs.update(
             {"config": asdict(config), "seconds": round(seconds, 3), "view_stats": stats, "summary": summary}
         )

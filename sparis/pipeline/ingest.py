@@ -1,0 +1,113 @@
+"""Stage ``input``: decode, undistort and store a dataset's images, cameras, extras and GT mesh."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import trimesh
+
+from sparis.data.bundle import Bundle, write_array
+from sparis.data.dataset import Dataset, Frame
+from sparis.data.errors import DatasetError, resolve_inside
+from sparis.data.formats.normals import read_normal_png
+from sparis.data.importers import read_image
+
+
+def _undistort_maps(frame: Frame) -> tuple[np.ndarray, np.ndarray] | None:
+    if frame.distortion is None:
+        return None
+    return cv2.initUndistortRectifyMap(
+        frame.K, frame.distortion, None, frame.K, (frame.width, frame.height), cv2.CV_32FC1
+    )
+
+
+def read_depth(path: Path, depth_scale: float) -> np.ndarray:
+    """A z-depth map in metres from ``.npy`` (float, metres) or a 16-bit PNG (value / ``depth_scale``)."""
+    if path.suffix == ".npy":
+        try:
+            return np.load(path).astype(np.float32)
+        except (ValueError, OSError) as err:
+            raise DatasetError("invalid_field", f"not a readable .npy ({err})", file=path) from None
+    raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if raw is None or raw.ndim != 2:
+        raise DatasetError("unreadable_image", "not a single-channel depth image", file=path)
+    return raw.astype(np.float32) / np.float32(depth_scale)
+
+
+def load_mesh(path: Path) -> trimesh.Trimesh:
+    """A triangle mesh (PLY/OBJ/...) or a clear error."""
+    try:
+        mesh = trimesh.load(path, force="mesh")
+    except Exception as err:  # trimesh raises many kinds for bad files
+        raise DatasetError("invalid_field", f"cannot read mesh ({err})", file=path) from None
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+        raise DatasetError("invalid_field", "no triangles in mesh", file=path)
+    return mesh
+
+
+def run_input(
+    bundle: Bundle, dataset: Dataset, gt_mesh: Path | None = None, max_pixels: int | None = None
+) -> None:
+    """Stage ``input``: decode, undistort and store images, cameras, optional extras and the GT mesh."""
+    frames = dataset.frames
+    w, h = frames[0].width, frames[0].height
+    with bundle.stage("input", views=len(frames)) as g:
+        rgb = g.create_array("rgb", shape=(len(frames), h, w, 3), dtype="uint8", chunks=(1, h, w, 3))
+        extras: dict[str, list[np.ndarray]] = {"depth": [], "normals": [], "mask": []}
+        for i, f in enumerate(frames):
+            maps = _undistort_maps(f)
+            img = read_image(dataset.root / f.image, max_pixels=max_pixels)
+            if img.shape[:2] != (h, w):
+                raise DatasetError(
+                    "image_size_mismatch",
+                    f"decoded {img.shape[1]}x{img.shape[0]}, expected {w}x{h}",
+                    file=dataset.root / f.image,
+                )
+            rgb[i] = img if maps is None else cv2.remap(img, *maps, cv2.INTER_LINEAR)
+            for kind, reader in (
+                ("depth", lambda p: read_depth(p, dataset.depth_scale)),
+                ("normals", read_normal_png),
+                ("mask", lambda p: (read_image(p)[..., 0] > 0).astype(np.uint8)),
+            ):
+                rel = getattr(f, "normal" if kind == "normals" else kind)
+                if rel is None:
+                    continue
+                arr = reader(resolve_inside(dataset.root, rel, file=dataset.root, field=f"{f.name}.{kind}"))
+                if arr.shape[:2] != (h, w):
+                    raise DatasetError(
+                        "image_size_mismatch",
+                        f"{kind} map is {arr.shape[1]}x{arr.shape[0]}, image is {w}x{h}",
+                        file=dataset.root / rel,
+                    )
+                extras[kind].append(arr if maps is None else cv2.remap(arr, *maps, cv2.INTER_NEAREST))
+        for kind, arrays in extras.items():
+            # An extra is kept only when every view has it, so per-view indexing stays simple.
+            if arrays and len(arrays) == len(frames):
+                write_array(g, kind, np.stack(arrays), per_view=True)
+        write_array(g, "K", np.stack([f.K for f in frames]))
+        write_array(g, "c2w", np.stack([f.c2w for f in frames]))
+        mesh_path = (
+            gt_mesh
+            if gt_mesh is not None
+            else (
+                resolve_inside(dataset.root, dataset.gt_mesh, file=dataset.root, field="gt_mesh")
+                if dataset.gt_mesh
+                else None
+            )
+        )
+        if mesh_path is not None:
+            mesh = load_mesh(Path(mesh_path))
+            write_array(g, "gt_vertices", np.asarray(mesh.vertices, dtype=np.float64))
+            write_array(g, "gt_faces", np.asarray(mesh.faces, dtype=np.int64))
+        g.attrs.update(
+            {
+                "names": [f.name for f in frames],
+                "files": [f.image for f in frames],
+                "width": w,
+                "height": h,
+                "undistorted": [f.distortion is not None for f in frames],
+            }
+        )
+        bundle.group.attrs["source"] = {**dataset.source, "root": str(dataset.root)}
