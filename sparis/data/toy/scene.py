@@ -2,7 +2,8 @@
 
 A scene is a box room (floor, walls, ceiling) with furniture along its walls and a camera walk around
 the room just inside the furniture: the capture a person makes walking round a room, each view looking
-across it at the far walls and furniture, consecutive views overlapping. World frame: metres, z up, floor at z = 0.
+across it at the far walls and furniture, consecutive views overlapping.
+World frame: metres, z up, floor at z = 0.
 """
 
 from __future__ import annotations
