@@ -36,6 +36,7 @@ format: setup
 
 bench: setup
 	$(BIN)/python -m benchmarks.toy_scenes
+	$(BIN)/python -m benchmarks.priors
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache
