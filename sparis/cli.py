@@ -9,6 +9,8 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
+import numpy as np
+
 
 class CliError(Exception):
     """A user error: printed as one line naming the file or option, exit status 2."""
@@ -150,6 +152,44 @@ def _cmd_priors(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cameras_from(path: Path):
+    """Cameras from a bundle (``.zarr``/``.zip``/URL) or any supported dataset folder."""
+    from sparis.data.bundle import Bundle, BundleError
+    from sparis.data.importers import load_dataset
+    from sparis.metrics.evaluate import Cameras
+
+    if path.suffix in (".zarr", ".zip") or "://" in str(path):
+        try:
+            b = Bundle.open(path)
+            w, h = b.image_size
+            return Cameras(b.K, b.c2w, w, h)
+        except BundleError as err:
+            raise CliError(str(err)) from None
+    ds = load_dataset(path, check_images=False)
+    f0 = ds.frames[0]
+    return Cameras(
+        np.stack([f.K for f in ds.frames]), np.stack([f.c2w for f in ds.frames]), f0.width, f0.height
+    )
+
+
+def _cmd_evaluate(args: argparse.Namespace) -> int:
+    from sparis.data.errors import DatasetError
+    from sparis.metrics.evaluate import EvalConfig, evaluate_meshes
+    from sparis.pipeline.ingest import load_mesh
+
+    try:
+        pred, gt = load_mesh(Path(args.pred)), load_mesh(Path(args.gt))
+        cameras = _cameras_from(Path(args.cameras)) if args.cameras else None
+    except DatasetError as err:
+        raise CliError(str(err)) from None
+    protocol = args.protocol or ("neuris" if cameras is not None else "none")
+    if protocol != "none" and cameras is None:
+        raise CliError(f"--protocol {protocol} needs --cameras INPUT")
+    config = EvalConfig(protocol=protocol, threshold=args.threshold)
+    print(json.dumps(evaluate_meshes(pred, gt, cameras, config), indent=1))
+    return 0
+
+
 def _progress(stage: str):
     def report(done: int, total: int) -> None:
         end = "\n" if done == total else ""
@@ -231,6 +271,21 @@ def build_parser() -> argparse.ArgumentParser:
     priors.add_argument("--json", action="store_true", help="print JSON instead of a table")
     priors.add_argument("--progress", action="store_true", help="show matching progress on stderr")
     priors.set_defaults(run=_cmd_priors)
+
+    ev = sub.add_parser("evaluate", help="compare a predicted mesh with a GT mesh (JSON metrics)")
+    ev.add_argument("pred", help="predicted mesh (PLY/OBJ/GLB), input world frame, metres")
+    ev.add_argument("gt", help="ground-truth mesh, same frame")
+    ev.add_argument(
+        "--cameras", default=None, help="dataset folder or bundle whose cameras decide visibility"
+    )
+    ev.add_argument("--threshold", type=float, default=0.05, help="precision/recall distance, metres")
+    ev.add_argument(
+        "--protocol",
+        choices=["neuris", "replica", "none"],
+        default=None,
+        help="culling protocol (default: neuris with --cameras, else none)",
+    )
+    ev.set_defaults(run=_cmd_evaluate)
 
     info = sub.add_parser("info", help="summarise a scene bundle")
     info.add_argument("bundle", help="SCENE.zarr, an fsspec URL or an exported .zip")
