@@ -78,7 +78,7 @@ def frustum_faces(
 
 
 def crop_to_box(mesh: trimesh.Trimesh, box: np.ndarray, scale: float = 1.1) -> trimesh.Trimesh:
-    """Faces of ``mesh`` with centroids in ``box`` (``(2, 3)`` min, max) grown by ``scale`` about its centre."""
+    """Faces whose centroids lie in ``box`` (``(2, 3)`` min, max) grown by ``scale`` about its centre."""
     centre, half = box.mean(0), (box[1] - box[0]) / 2 * scale
     keep = np.all(np.abs(mesh.triangles_center - centre) <= half, axis=1)
     return submesh(mesh, keep)
