@@ -61,7 +61,7 @@ def frustum_faces(
 ) -> np.ndarray:
     """``(F,)`` bool: triangles whose centroid lies in some camera's frustum (Replica protocol)."""
     inside = np.zeros(len(mesh.faces), dtype=bool)
-    centres = torch.as_tensor(mesh.triangles_center)
+    centres = torch.from_numpy(np.array(mesh.triangles_center, dtype=np.float64))
     for k in range(len(c2w)):
         uv, z = project(torch.as_tensor(K[k]), torch.as_tensor(c2w[k]), centres)
         u, v = uv[:, 0].numpy(), uv[:, 1].numpy()

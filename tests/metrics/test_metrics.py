@@ -1,0 +1,117 @@
+import json
+
+import numpy as np
+import pytest
+import trimesh
+
+from sparis.cli import main
+from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
+from sparis.metrics.mesh import (
+    SurfacePoints,
+    nearest,
+    nearest_brute_force,
+    point_metrics,
+    surface_points,
+    voxel_downsample,
+)
+from sparis.metrics.visibility import frustum_faces, visible_faces
+
+
+def square(side=1.0, subdivisions=4) -> trimesh.Trimesh:
+    mesh = trimesh.Trimesh(
+        vertices=[[0, 0, 0], [side, 0, 0], [side, side, 0], [0, side, 0]], faces=[[0, 1, 2], [0, 2, 3]]
+    )
+    for _ in range(subdivisions):
+        mesh = mesh.subdivide()
+    return mesh
+
+
+def metrics(pred, gt, threshold=0.05, spacing=0.005):
+    return evaluate_meshes(pred, gt, None, EvalConfig(protocol="none", threshold=threshold, spacing=spacing))
+
+
+def test_identical_meshes_score_one_and_zero():
+    m = metrics(square(), square())
+    assert m["fscore"] == 1.0 and m["precision"] == 1.0 and m["recall"] == 1.0
+    assert m["accuracy"] == pytest.approx(0.0, abs=1e-12) and m["chamfer_l1"] == pytest.approx(0.0, abs=1e-12)
+    assert m["normal_consistency"] == pytest.approx(1.0)
+
+
+def test_shift_along_the_normal_hand_worked():
+    shifted = square().apply_translation([0, 0, 0.03])
+    m = metrics(shifted, square())
+    assert m["accuracy"] == pytest.approx(0.03, abs=1e-6) and m["completeness"] == pytest.approx(
+        0.03, abs=1e-6
+    )
+    assert m["precision"] == 1.0 and m["fscore"] == 1.0  # every point 3 cm away, under 5 cm
+    assert metrics(shifted, square(), threshold=0.02)["fscore"] == 0.0
+
+
+def test_shift_in_plane_gives_the_hand_computed_precision():
+    # A 1 m square moved 3 cm along x: predicted points with x in (1, 1.03] lie x - 1 from the GT, so
+    # at threshold 1 cm the fraction beyond it is (0.03 - 0.01) / 1 and precision is 0.98.
+    m = metrics(square().apply_translation([0.03, 0, 0]), square(), threshold=0.01, spacing=0.002)
+    assert m["precision"] == pytest.approx(0.98, abs=0.004)
+    assert m["recall"] == pytest.approx(0.98, abs=0.004)
+
+
+def test_concentric_spheres_give_the_radius_difference():
+    inner = trimesh.creation.icosphere(subdivisions=5, radius=1.0)
+    outer = trimesh.creation.icosphere(subdivisions=5, radius=1.1)
+    m = metrics(outer, inner, spacing=0.02)
+    assert m["accuracy"] == pytest.approx(0.1, abs=0.002) and m["completeness"] == pytest.approx(
+        0.1, abs=0.002
+    )
+    assert m["fscore"] == 0.0
+
+
+def test_kd_tree_matches_brute_force():
+    rng = np.random.default_rng(0)
+    a, b = rng.normal(size=(300, 3)), rng.normal(size=(200, 3))
+    assert np.allclose(nearest(a, b)[0], nearest_brute_force(a, b))
+
+
+def test_sampling_is_even():
+    pts = surface_points(square(2.0), spacing=0.05)
+    assert abs(len(pts.points) - (2.0 / 0.05) ** 2) / (2.0 / 0.05) ** 2 < 0.1
+    assert len(voxel_downsample(pts.points, 0.05)) == len(pts.points)
+
+
+def test_empty_prediction_scores_zero():
+    empty = SurfacePoints(np.zeros((0, 3)), np.zeros((0, 3)))
+    assert point_metrics(empty, surface_points(square()))["fscore"] == 0.0
+
+
+def camera_looking_down_x():
+    K = np.array([[[50.0, 0, 31.5], [0, 50.0, 23.5], [0, 0, 1]]])
+    c2w = np.eye(4)
+    c2w[:3, :3] = np.array([[0, 0, 1], [-1, 0, 0], [0, -1, 0]], dtype=float)  # +z of the camera = world +x
+    return Cameras(K, c2w[None], 64, 48)
+
+
+def test_culling_drops_what_no_camera_sees():
+    cams = camera_looking_down_x()
+    front = trimesh.creation.box(extents=[0.2, 1, 1]).apply_translation([3, 0, 0])
+    behind = trimesh.creation.box(extents=[0.2, 1, 1]).apply_translation([-3, 0, 0])
+    hidden = trimesh.creation.box(extents=[0.1, 0.2, 0.2]).apply_translation([4, 0, 0])  # behind `front`
+    scene = trimesh.util.concatenate([front, behind, hidden])
+    seen = visible_faces(scene, cams.K, cams.c2w, cams.width, cams.height, stride=1)
+    n_front, n_behind = len(front.faces), len(behind.faces)
+    assert seen[:n_front].any() and not seen[n_front : n_front + n_behind].any()
+    assert not seen[n_front + n_behind :].any()
+    in_frustum = frustum_faces(scene, cams.K, cams.c2w, cams.width, cams.height)
+    assert not in_frustum[n_front : n_front + n_behind].any() and in_frustum[n_front + n_behind :].any()
+    # A prediction with an extra, unseen wall behind the camera scores as if it were not there.
+    gt = front
+    pred = trimesh.util.concatenate([front, behind])
+    m = evaluate_meshes(pred, gt, cams, EvalConfig(protocol="neuris", pixel_stride=1))
+    assert m["precision"] == 1.0
+
+
+def test_cli_evaluate(tmp_path, capsys, tiny_dataset):
+    gt = tiny_dataset.root / "gt_mesh.ply"
+    assert main(["evaluate", str(gt), str(gt), "--cameras", str(tiny_dataset.root)]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["fscore"] == 1.0 and out["protocol"] == "neuris"
+    assert main(["evaluate", str(gt), str(tmp_path / "missing.ply")]) == 2
+    assert "missing.ply" in capsys.readouterr().err
