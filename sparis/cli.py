@@ -190,6 +190,75 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_reconstruct(args: argparse.Namespace) -> int:
+    from sparis.data.bundle import BundleError
+    from sparis.data.errors import DatasetError
+    from sparis.pipeline.run import JobOptions, reconstruct
+    from sparis.priors.matching import MatcherUnavailable
+
+    options = JobOptions(
+        profile=args.profile,
+        views=args.views,
+        sampling=args.sampling,
+        matcher=args.matcher,
+        onnx_model=args.onnx_model,
+        iterations=args.iterations,
+        ablation=args.ablation,
+        angular_filter=not args.no_angular_filter,
+        device=args.device,
+    )
+
+    def report(stage: str, seconds: float, info: dict) -> None:
+        print(f"{stage:<9} done in {seconds:7.1f} s", file=sys.stderr, flush=True)
+
+    def progress(p) -> None:
+        if p.iteration % 25 == 0 or p.iteration == p.total:
+            end = "\n" if p.iteration == p.total else ""
+            print(
+                f"\rtraining  {p.iteration}/{p.total}  loss {p.losses.get('total', 0):.4f}  "
+                f"eta {p.eta_s:5.0f} s",
+                end=end,
+                file=sys.stderr,
+                flush=True,
+            )
+
+    try:
+        metrics = reconstruct(
+            Path(args.input),
+            Path(args.output),
+            options,
+            gt_mesh=Path(args.gt_mesh) if args.gt_mesh else None,
+            report=report,
+            progress=progress,
+        )
+    except (DatasetError, BundleError, MatcherUnavailable) as err:
+        raise CliError(str(err)) from None
+    print(json.dumps(metrics))
+    return 0
+
+
+def _cmd_mesh(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from sparis.data.bundle import Bundle, BundleError
+    from sparis.engine.config import ReconstructionConfig
+    from sparis.pipeline.reconstruct import export_mesh, extract_world_mesh
+    from sparis.pipeline.run import JobOptions, configs
+
+    try:
+        bundle = Bundle.open(args.bundle)
+        bundle.require("training")
+    except BundleError as err:
+        raise CliError(str(err)) from None
+    recon: ReconstructionConfig = configs(JobOptions(profile=args.profile))[2]
+    recon = dataclasses.replace(recon, mesh=dataclasses.replace(recon.mesh, resolution=args.resolution))
+    out = Path(args.output or Path(args.bundle).with_name(f"mesh.{args.format}"))
+    mesh = extract_world_mesh(bundle, recon)
+    export_mesh(mesh, out.with_suffix(f".{args.format}"))
+    print(json.dumps({"output": str(out.with_suffix(f".{args.format}")), "faces": len(mesh.faces)}))
+    return 0
+
+
 def _progress(stage: str):
     def report(done: int, total: int) -> None:
         end = "\n" if done == total else ""
@@ -286,6 +355,45 @@ def build_parser() -> argparse.ArgumentParser:
         help="culling protocol (default: neuris with --cameras, else none)",
     )
     ev.set_defaults(run=_cmd_evaluate)
+
+    rec = sub.add_parser("reconstruct", help="the whole job: dataset -> mesh.ply, metrics.json, scene.zarr")
+    rec.add_argument("input", help="dataset folder (any supported format) or a scene bundle")
+    rec.add_argument("--output", required=True, help="output folder; a partial run there is resumed")
+    rec.add_argument("--profile", choices=["smoke", "fast", "paper"], default="fast", help="method profile")
+    rec.add_argument("--views", type=_positive("--views", 1), default=None, help="number of views to use")
+    rec.add_argument("--sampling", choices=["all", "uniform", "coverage"], default=None, help="view sampling")
+    rec.add_argument("--matcher", choices=["xfeat", "sift", "onnx"], default="xfeat", help="matcher backend")
+    rec.add_argument("--onnx-model", default=None, help="dense matcher model for --matcher onnx")
+    rec.add_argument("--gt-mesh", default=None, help="GT mesh (input world frame) for the F-score family")
+    rec.add_argument(
+        "--iterations",
+        type=_positive("--iterations", 1),
+        default=None,
+        help="override the profile's training iterations",
+    )
+    rec.add_argument(
+        "--ablation",
+        default=None,
+        help="loss ablation: no_priors, normals, depth, reprojection, all, no_epipolar_weight",
+    )
+    rec.add_argument("--no-angular-filter", action="store_true", help="ablation: source = most matches")
+    rec.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
+    rec.set_defaults(run=_cmd_reconstruct)
+
+    mesh = sub.add_parser("mesh", help="re-extract the mesh of a trained bundle")
+    mesh.add_argument("bundle", help="SCENE.zarr with a training stage")
+    mesh.add_argument(
+        "--resolution", type=_positive("--resolution", 8), default=512, help="marching-cubes cells"
+    )
+    mesh.add_argument("--format", choices=["ply", "obj", "glb"], default="ply", help="mesh file format")
+    mesh.add_argument("--output", default=None, help="mesh file (default: beside the bundle)")
+    mesh.add_argument(
+        "--profile",
+        choices=["smoke", "fast", "paper"],
+        default="fast",
+        help="the profile the bundle was trained with",
+    )
+    mesh.set_defaults(run=_cmd_mesh)
 
     info = sub.add_parser("info", help="summarise a scene bundle")
     info.add_argument("bundle", help="SCENE.zarr, an fsspec URL or an exported .zip")

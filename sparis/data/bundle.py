@@ -141,21 +141,24 @@ class Bundle:
         self.group.attrs["stages"] = cast(Any, stages)
 
     @contextlib.contextmanager
-    def stage(self, name: str, **info: Any) -> Iterator[zarr.Group]:
+    def stage(self, name: str, resume: bool = False, **info: Any) -> Iterator[zarr.Group]:
         """Run a stage: its group is emptied, the stage marked running, and marked complete only at the end.
 
         Later stages depend on this one, so they are marked stale (their records removed) when it re-runs.
+        With ``resume``, an interrupted (``running``) stage keeps what it wrote (training checkpoints).
         """
         if name not in STAGES:
             raise ValueError(f"unknown stage {name!r}; stages are {STAGES}")
-        if name in self.group:
+        keep = resume and self.status(name) == "running" and name in self.group
+        if name in self.group and not keep:
             del self.group[name]
         later = STAGES[STAGES.index(name) + 1 :]
         stages = {k: v for k, v in self.stages.items() if k not in later}
         stages[name] = {"status": "running", "started": _now(), **info}
         self.group.attrs["stages"] = cast(Any, stages)
-        group = self.group.create_group(name)
-        yield group
+        node = self.group[name] if keep else self.group.create_group(name)
+        assert isinstance(node, zarr.Group)
+        yield node
         record = self.stages[name]
         record.update(status="complete", finished=_now())
         self._set_stage(name, record)

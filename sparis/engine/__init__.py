@@ -1,0 +1,1 @@
+"""Training: configs and profiles, the trainer, checkpoints, progress callbacks."""

@@ -1,0 +1,102 @@
+"""Reconstruction configs and the named profiles. A method variant (an ablation) is a config."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, replace
+
+from sparis.fields.encoding import GridConfig
+from sparis.fields.sdf import FieldConfig
+from sparis.models.losses import LossConfig
+from sparis.models.surface import RenderConfig
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Optimisation schedule."""
+
+    iterations: int = 2000  #: training iterations
+    rays: int = 512  #: colour rays per iteration (one reference view)
+    prior_rays: int = 256  #: prior rays per iteration (each with its matched source ray)
+    lr: float = 5e-4  #: Adam learning rate of the MLPs (paper)
+    lr_grid: float = 1e-2  #: Adam learning rate of the hash-grid features
+    lr_decay: float = 0.1  #: exponential decay to this fraction over training
+    warmup: int = 100  #: linear learning-rate warm-up iterations
+    checkpoint_every: int = 250  #: write a checkpoint into the bundle every so many iterations
+    seed: int = 0  #: seed of the ray sampling and initialisation
+    device: str = "auto"  #: torch device; auto = cuda if available, else cpu
+
+
+@dataclass(frozen=True)
+class MeshConfig:
+    """Mesh extraction."""
+
+    resolution: int = 256  #: marching-cubes cells along the longest side of the scene box
+    chunk: int = 65536  #: points per SDF evaluation chunk
+    min_component_faces: float = 0.002  #: drop connected parts with fewer faces than this fraction
+    crop_to_views: bool = True  #: keep only triangles some input camera sees
+
+
+@dataclass(frozen=True)
+class ReconstructionConfig:
+    """Everything ``sparis reconstruct`` needs after the priors."""
+
+    field: FieldConfig = dataclasses.field(default_factory=FieldConfig)  #: networks
+    render: RenderConfig = dataclasses.field(default_factory=RenderConfig)  #: sampling and rendering
+    loss: LossConfig = dataclasses.field(default_factory=LossConfig)  #: loss weights and variants
+    train: TrainConfig = dataclasses.field(default_factory=TrainConfig)  #: schedule
+    mesh: MeshConfig = dataclasses.field(default_factory=MeshConfig)  #: extraction
+
+
+PROFILES: dict[str, ReconstructionConfig] = {
+    # Seconds on the tiny scene: a check that the whole pipeline runs.
+    "smoke": ReconstructionConfig(
+        field=FieldConfig(
+            grid=GridConfig(levels=6, log2_table=14, max_resolution=64),
+            hidden=32,
+            colour_hidden=32,
+            appearance_dim=0,
+        ),
+        render=RenderConfig(coarse_samples=24, fine_samples=8),
+        train=TrainConfig(iterations=150, rays=256, prior_rays=64, checkpoint_every=50, warmup=10),
+        mesh=MeshConfig(resolution=64),
+    ),
+    # The CPU default: a hash grid and small MLPs.
+    "fast": ReconstructionConfig(),
+    # The paper's network and schedule, for GPUs: 8x256 MLP on positional encoding, 200k iterations.
+    "paper": ReconstructionConfig(
+        field=FieldConfig(
+            use_grid=False, hidden=256, layers=8, feature_dim=256, colour_hidden=256, appearance_dim=32
+        ),
+        render=RenderConfig(coarse_samples=128, fine_samples=64),
+        train=TrainConfig(iterations=200_000, rays=1024, prior_rays=512, checkpoint_every=5000, warmup=500),
+        mesh=MeshConfig(resolution=512),
+    ),
+}
+
+#: The paper's Table 3 rows as configs over a profile (normals need normal priors in the input). The
+#: "without angular filter" row is a priors config: ``PriorConfig(use_angular_filter=False)``.
+ABLATIONS: dict[str, dict[str, float | bool]] = {
+    "no_priors": {"depth": 0.0, "reprojection": 0.0, "normal": 0.0},
+    "normals": {"depth": 0.0, "reprojection": 0.0},
+    "depth": {"reprojection": 0.0, "normal": 0.0},
+    "reprojection": {"depth": 0.0, "normal": 0.0},
+    "all": {},
+    "no_epipolar_weight": {"use_epipolar_weight": False},
+}
+
+
+def profile(name: str, ablation: str | None = None) -> ReconstructionConfig:
+    """A named profile, optionally with an ablation's loss changes applied."""
+    if name not in PROFILES:
+        raise ValueError(f"unknown profile {name!r}; profiles are {sorted(PROFILES)}")
+    config = PROFILES[name]
+    if ablation is not None:
+        if ablation not in ABLATIONS:
+            raise ValueError(f"unknown ablation {ablation!r}; ablations are {sorted(ABLATIONS)}")
+        config = replace(config, loss=replace(config.loss, **ABLATIONS[ablation]))  # type: ignore[arg-type]
+    return config
+
+
+def to_dict(config: ReconstructionConfig) -> dict:
+    return dataclasses.asdict(config)

@@ -1,0 +1,250 @@
+"""The trainer: samples rays and priors from a bundle, optimises the surface model, checkpoints into the
+bundle's ``training`` group, reports progress and honours cancellation."""
+
+from __future__ import annotations
+
+import io
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+import zarr
+
+from sparis.data.bundle import Bundle, read_array, read_attr, write_array
+from sparis.engine.config import ReconstructionConfig
+from sparis.geometry.camera import camera_rays
+from sparis.geometry.transforms import transform_points
+from sparis.models.batch import Key
+from sparis.models.losses import total_loss
+from sparis.models.surface import SurfaceModel
+from sparis.pipeline.priors import read_priors
+
+
+@dataclass
+class Progress:
+    """What a progress callback receives."""
+
+    stage: str
+    iteration: int
+    total: int
+    losses: dict[str, float]
+    eta_s: float
+
+
+class Cancelled(Exception):
+    """Raised when the cancellation check says stop (the last checkpoint stays in the bundle)."""
+
+
+def resolve_device(name: str) -> torch.device:
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    return torch.device(name)
+
+
+class Trainer:
+    def __init__(
+        self,
+        bundle: Bundle,
+        config: ReconstructionConfig,
+        progress: Callable[[Progress], None] | None = None,
+        should_stop: Callable[[], bool] | None = None,
+    ):
+        self.bundle, self.config = bundle, config
+        self.progress, self.should_stop = progress, should_stop
+        self.device = dev = resolve_device(config.train.device)
+        torch.manual_seed(config.train.seed)
+        self.rng = np.random.default_rng(config.train.seed)
+        self.views = bundle.sampling().selected.tolist()
+        self.world_from_norm = torch.as_tensor(bundle.world_from_normalised, dtype=torch.float32, device=dev)
+        self.norm_from_world = torch.linalg.inv(self.world_from_norm)
+        self.scale = float(self.norm_from_world[0, 0])
+        self.K = torch.as_tensor(bundle.K, dtype=torch.float32, device=dev)
+        self.c2w = torch.as_tensor(bundle.c2w, dtype=torch.float32, device=dev)
+        self.width, self.height = bundle.image_size
+        self.images = {v: torch.as_tensor(bundle.image(v), device=dev).float().div(255.0) for v in self.views}
+        self.normals = self._normal_priors()
+        self.priors = {p.view: p for p in read_priors(bundle)} if bundle.is_complete("priors") else {}
+        self.model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(dev)
+        grid = [p for n, p in self.model.named_parameters() if ".grid." in n]
+        rest = [p for n, p in self.model.named_parameters() if ".grid." not in n]
+        self.optim = torch.optim.Adam(
+            [{"params": rest, "lr": config.train.lr}, {"params": grid, "lr": config.train.lr_grid}],
+            betas=(0.9, 0.99),
+            eps=1e-15,
+        )
+        self.base_lrs = [config.train.lr, config.train.lr_grid]
+        self.iteration = 0
+        self.history: list[dict[str, float]] = []
+
+    def _normal_priors(self) -> dict[int, torch.Tensor] | None:
+        """Camera-frame normal maps (input maps, else ONNX estimates) rotated into the world frame."""
+        maps: dict[int, np.ndarray] = {}
+        if self.bundle.extra("normals", 0) is not None:
+            all_maps = self.bundle.extra("normals")
+            assert all_maps is not None
+            maps = {v: all_maps[v] for v in self.views}
+        elif self.bundle.is_complete("priors") and "normals" in self.bundle.require("priors"):
+            g = self.bundle.require("priors")
+            est = read_array(g, "normals")
+            maps = {int(v): est[i].astype(np.float32) for i, v in enumerate(read_attr(g, "normal_views"))}
+        if not maps:
+            return None
+        out = {}
+        for v, n in maps.items():
+            rot = self.c2w[v, :3, :3]
+            out[v] = torch.as_tensor(n, dtype=torch.float32, device=self.device) @ rot.T
+        return out
+
+    # --- batches -----------------------------------------------------------------------------------
+
+    def _rays(self, view: int, pixels: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
+        o, d = camera_rays(self.K[view], self.c2w[view], pixels)
+        return transform_points(self.norm_from_world, o), d
+
+    def batch(self) -> dict:
+        cfg = self.config.train
+        view = int(self.rng.choice(self.views))
+        idx = torch.as_tensor(self.rng.integers(0, self.width * self.height, cfg.rays), device=self.device)
+        pix = torch.stack([idx % self.width, idx // self.width], -1).float()
+        o, d = self._rays(view, pix)
+        batch: dict = {Key.RGB_RAYS: cfg.rays, Key.RGB: self.images[view].reshape(-1, 3)[idx]}
+        ids = [torch.full((cfg.rays,), view, device=self.device)]
+        if self.normals is not None and view in self.normals:
+            batch[Key.NORMAL] = self.normals[view].reshape(-1, 3)[idx]
+        origins, dirs = [o], [d]
+        pri = self.priors.get(view)
+        if pri is not None and len(pri.depth) and cfg.prior_rays > 0:
+            sel = self.rng.integers(0, len(pri.depth), cfg.prior_rays)
+            src = pri.source
+            px_r = torch.as_tensor(pri.pixel[sel], device=self.device).float()
+            px_s = torch.as_tensor(pri.pixel_src[sel], device=self.device).float()
+            o_r, d_r = self._rays(view, px_r)
+            o_s, d_s = self._rays(src, px_s)
+            # z-depth (metres) -> distance along the unit ray, normalised units
+            z_r = torch.as_tensor(pri.depth[sel], device=self.device).float()
+            z_s = torch.as_tensor(pri.depth_src[sel], device=self.device).float()
+            batch[Key.PRIOR_DEPTH] = z_r / (d_r @ self.c2w[view, :3, 2]) * self.scale
+            batch[Key.PRIOR_DEPTH_SRC] = z_s / (d_s @ self.c2w[src, :3, 2]) * self.scale
+            batch[Key.PRIOR_CERTAINTY] = torch.as_tensor(pri.certainty[sel], device=self.device).float()
+            batch[Key.PRIOR_WEIGHT] = torch.as_tensor(pri.weight[sel], device=self.device).float()
+            batch[Key.PIXEL_REF], batch[Key.PIXEL_SRC] = px_r, px_s
+            batch[Key.K_REF], batch[Key.K_SRC] = self.K[view], self.K[src]
+            batch[Key.C2W_REF], batch[Key.C2W_SRC] = self.c2w[view], self.c2w[src]
+            origins += [o_r, o_s]
+            dirs += [d_r, d_s]
+            ids += [
+                torch.full((cfg.prior_rays,), view, device=self.device),
+                torch.full((cfg.prior_rays,), src, device=self.device),
+            ]
+        batch["rays_o"], batch["rays_d"] = torch.cat(origins), torch.cat(dirs)
+        batch["image_ids"] = torch.cat(ids).long()
+        return batch
+
+    # --- optimisation ------------------------------------------------------------------------------
+
+    def _set_lr(self) -> None:
+        cfg = self.config.train
+        warm = min(1.0, (self.iteration + 1) / max(1, cfg.warmup))
+        decay = cfg.lr_decay ** (self.iteration / max(1, cfg.iterations))
+        for group, base in zip(self.optim.param_groups, self.base_lrs, strict=True):
+            group["lr"] = base * warm * decay
+
+    def step(self) -> dict[str, float]:
+        self.model.train()
+        self._set_lr()
+        batch = self.batch()
+        out = self.model.render(batch["rays_o"], batch["rays_d"], batch["image_ids"])
+        eik = None
+        if self.config.loss.eikonal > 0 and self.config.loss.eikonal_points > 0:
+            b = self.config.render.bound
+            pts = (torch.rand(self.config.loss.eikonal_points, 3, device=self.device) * 2 - 1) * b
+            _, _, eik = self.model.sdf.with_gradient(pts)
+        terms = total_loss(out, batch, self.config.loss, self.world_from_norm, eik)
+        self.optim.zero_grad(set_to_none=True)
+        terms["total"].backward()
+        self.optim.step()
+        self.iteration += 1
+        values = {k: float(v.detach()) for k, v in terms.items()}
+        values["beta"] = float(self.model.beta.detach())
+        return values
+
+    # --- checkpoints -------------------------------------------------------------------------------
+
+    def state(self) -> bytes:
+        buf = io.BytesIO()
+        torch.save(
+            {
+                "model": self.model.state_dict(),
+                "optim": self.optim.state_dict(),
+                "iteration": self.iteration,
+                "rng": self.rng.bit_generator.state,
+                "torch_rng": torch.get_rng_state(),
+            },
+            buf,
+        )
+        return buf.getvalue()
+
+    def load(self, blob: bytes) -> None:
+        state = torch.load(io.BytesIO(blob), map_location=self.device, weights_only=False)
+        self.model.load_state_dict(state["model"])
+        self.optim.load_state_dict(state["optim"])
+        self.iteration = int(state["iteration"])
+        self.rng.bit_generator.state = state["rng"]
+        torch.set_rng_state(state["torch_rng"])
+
+    def save_checkpoint(self, group) -> None:
+        if "checkpoint" in group:
+            del group["checkpoint"]
+        write_array(group, "checkpoint", np.frombuffer(self.state(), dtype=np.uint8))
+        group.attrs.update({"iteration": self.iteration, "history": self.history[-400:]})
+
+    # --- the loop ----------------------------------------------------------------------------------
+
+    def run(self) -> dict[str, float]:
+        """Train to ``iterations`` inside the bundle's ``training`` stage, resuming a checkpoint if any."""
+        cfg = self.config.train
+        with self.bundle.stage("training", resume=True, device=str(self.device)) as group:
+            if "checkpoint" in group:
+                self.load(read_array(group, "checkpoint").tobytes())
+                self.history = list(group.attrs.get("history", []))  # type: ignore[arg-type]
+            start, first = time.perf_counter(), self.iteration
+            last: dict[str, float] = {}
+            while self.iteration < cfg.iterations:
+                if self.should_stop is not None and self.should_stop():
+                    self.save_checkpoint(group)
+                    raise Cancelled(f"training cancelled at iteration {self.iteration}")
+                last = self.step()
+                if self.iteration % 10 == 0 or self.iteration == cfg.iterations:
+                    self.history.append({"iteration": self.iteration, **last})
+                if self.iteration % cfg.checkpoint_every == 0 or self.iteration == cfg.iterations:
+                    self.save_checkpoint(group)
+                if self.progress is not None:
+                    rate = (time.perf_counter() - start) / max(1, self.iteration - first)
+                    self.progress(
+                        Progress(
+                            "training",
+                            self.iteration,
+                            cfg.iterations,
+                            last,
+                            rate * (cfg.iterations - self.iteration),
+                        )
+                    )
+            group.attrs.update({"final_losses": last, "seconds": round(time.perf_counter() - start, 2)})
+        return last
+
+
+def load_trained(bundle: Bundle, config: ReconstructionConfig) -> SurfaceModel:
+    """The model of a bundle's completed (or interrupted) training stage."""
+    g = bundle.group["training"]
+    assert isinstance(g, zarr.Group)
+    device = resolve_device(config.train.device)
+    model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(device)
+    state = torch.load(
+        io.BytesIO(read_array(g, "checkpoint").tobytes()), map_location=device, weights_only=False
+    )
+    model.load_state_dict(state["model"])
+    model.eval()
+    return model

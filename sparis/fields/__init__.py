@@ -1,0 +1,1 @@
+"""Neural fields: grid encodings, the SDF and colour MLPs."""

@@ -1,0 +1,117 @@
+"""The SDF and colour fields (MonoSDF / VolSDF design, small MLPs on a hash grid for CPU speed).
+
+SDF sign: positive in free space. Initialisation "inside-out": the SDF is an analytic sphere seen from
+inside, ``radius - |x|`` (as a room is from its cameras), plus an MLP whose SDF output starts near zero.
+Adding the sphere analytically makes the start exact for any network width (the SAL/IDR weight
+initialisation is only approximate for the small CPU networks).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+
+import torch
+from torch import nn
+
+from sparis.fields.encoding import GridConfig, HashGrid
+
+
+@dataclass(frozen=True)
+class FieldConfig:
+    """Network sizes and initialisation."""
+
+    grid: GridConfig = field(default_factory=GridConfig)  #: encoding of the SDF network
+    use_grid: bool = True  #: False: positional encoding only (the paper's 8x256 network)
+    frequencies: int = 6  #: positional-encoding frequencies when use_grid is False
+    hidden: int = 64  #: SDF MLP width
+    layers: int = 2  #: SDF MLP hidden layers
+    feature_dim: int = 15  #: geometry features passed to the colour network
+    colour_hidden: int = 64  #: colour MLP width
+    colour_layers: int = 2  #: colour MLP hidden layers
+    appearance_dim: int = 8  #: per-image appearance embedding (0: none)
+    init_radius: float = 0.9  #: radius of the inside-out initial sphere (normalised units)
+    softplus_beta: float = 100.0  #: activation sharpness
+
+
+def positional_encoding(x: torch.Tensor, frequencies: int) -> torch.Tensor:
+    """``(N, 3)`` -> ``(N, 3 + 6 * frequencies)``: x, then sin/cos of ``2^k pi x``."""
+    out = [x]
+    for k in range(frequencies):
+        out += [torch.sin(2**k * math.pi * x), torch.cos(2**k * math.pi * x)]
+    return torch.cat(out, -1)
+
+
+class SDFField(nn.Module):
+    """``(N, 3)`` normalised points -> ``sdf (N,)`` and ``features (N, feature_dim)``."""
+
+    def __init__(self, config: FieldConfig, bound: float):
+        super().__init__()
+        self.config = config
+        self.grid = HashGrid(config.grid, bound) if config.use_grid else None
+        enc_dim = self.grid.out_dim if self.grid is not None else 6 * config.frequencies
+        dims = [3 + enc_dim] + [config.hidden] * config.layers + [1 + config.feature_dim]
+        self.linears = nn.ModuleList(nn.Linear(a, b) for a, b in itertools.pairwise(dims))
+        self.act = nn.Softplus(beta=config.softplus_beta)
+        self._geometric_init(enc_dim)
+
+    def _layers(self) -> list[nn.Linear]:
+        return [m for m in self.linears if isinstance(m, nn.Linear)]
+
+    def _geometric_init(self, enc_dim: int) -> None:
+        layers = self._layers()
+        for lin in layers[:-1]:
+            out_dim = lin.weight.shape[0]
+            nn.init.normal_(lin.weight, 0.0, math.sqrt(2) / math.sqrt(out_dim))
+            nn.init.constant_(lin.bias, 0.0)
+        last = layers[-1]
+        nn.init.normal_(last.weight, 0.0, 1e-4)  # the SDF row and the features start near zero
+        nn.init.constant_(last.bias, 0.0)
+        nn.init.normal_(last.weight[1:], 0.0, math.sqrt(2) / math.sqrt(last.weight.shape[1]))
+
+    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        enc = (
+            self.grid(x) if self.grid is not None else positional_encoding(x, self.config.frequencies)[:, 3:]
+        )
+        h = torch.cat([x, enc], -1)
+        layers = self._layers()
+        for lin in layers[:-1]:
+            h = self.act(lin(h))
+        out = layers[-1](h)
+        sphere = self.config.init_radius - x.norm(dim=-1)
+        return sphere + out[:, 0], out[:, 1:]
+
+    def sdf(self, x: torch.Tensor) -> torch.Tensor:
+        return self.forward(x)[0]
+
+    def with_gradient(self, x: torch.Tensor, create_graph: bool = True):
+        """SDF, features and ``d sdf / d x`` ``(N, 3)`` (differentiable when ``create_graph``)."""
+        with torch.enable_grad():
+            x = x.requires_grad_(True)
+            sdf, feats = self.forward(x)
+            (grad,) = torch.autograd.grad(sdf.sum(), x, create_graph=create_graph)
+        return sdf, feats, grad
+
+
+class ColourField(nn.Module):
+    """Radiance from geometry features, view direction, normal and a per-image embedding."""
+
+    def __init__(self, config: FieldConfig, num_images: int):
+        super().__init__()
+        self.embedding = nn.Embedding(num_images, config.appearance_dim) if config.appearance_dim else None
+        in_dim = config.feature_dim + 6 + config.appearance_dim
+        dims = [in_dim] + [config.colour_hidden] * config.colour_layers + [3]
+        layers: list[nn.Module] = []
+        for a, b in itertools.pairwise(dims[:-1]):
+            layers += [nn.Linear(a, b), nn.ReLU()]
+        layers.append(nn.Linear(dims[-2], dims[-1]))
+        self.net = nn.Sequential(*layers)
+        if self.embedding is not None:
+            nn.init.zeros_(self.embedding.weight)
+
+    def forward(self, feats, view_dirs, normals, image_ids):
+        parts = [feats, view_dirs, normals]
+        if self.embedding is not None:
+            parts.append(self.embedding(image_ids))
+        return torch.sigmoid(self.net(torch.cat(parts, -1)))

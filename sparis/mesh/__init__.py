@@ -1,0 +1,1 @@
+"""Mesh extraction from the trained SDF, cleanup and export."""

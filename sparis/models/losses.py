@@ -1,0 +1,117 @@
+"""The Sparis losses (paper Sec. 3.3-3.4 and Eq. 6-15); each runs only when its batch keys are present and
+its weight is positive. Constants are fields of :class:`LossConfig`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+
+from sparis.geometry.camera import project
+from sparis.geometry.transforms import transform_points
+from sparis.models.batch import Key
+
+
+@dataclass(frozen=True)
+class LossConfig:
+    """Loss weights (paper defaults) and variants."""
+
+    rgb: float = 1.0  #: colour L1
+    depth: float = 0.01  #: lambda_1, relative depth (Eq. 6 / 12)
+    reprojection: float = 0.01  #: lambda_2, cross-view reprojection (Eq. 8 / 13)
+    normal: float = 0.05  #: lambda_3, monocular normal (Eq. 15)
+    eikonal: float = 0.05  #: lambda_4, eikonal
+    depth_both_rays: bool = True  #: authors' code: depth loss on the reference and the source ray
+    reprojection_both_ways: bool = True  #: authors' code: reprojection in both directions
+    reprojection_l2: bool = True  #: authors' code: L2 pixel distance (paper: L1)
+    use_epipolar_weight: bool = True  #: False: the "without epipolar weight" ablation
+    eikonal_points: int = 512  #: extra uniform points in the scene cube for the eikonal term
+
+
+def rgb_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Colour L1 (Eq. 4): ``(N, 3)`` each -> scalar."""
+    return (pred - target).abs().mean()
+
+
+def relative_depth_loss(depth: torch.Tensor, prior: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
+    """Eq. 12: ``sum c w |D - D~| / D~`` normalised by the number of prior rays. ``(P,)`` each."""
+    return (weight * (depth - prior).abs() / prior.clamp(min=1e-6)).mean()
+
+
+def reprojection_loss(
+    surface_world: torch.Tensor,
+    K: torch.Tensor,
+    c2w: torch.Tensor,
+    target: torch.Tensor,
+    weight: torch.Tensor,
+    l2: bool,
+) -> torch.Tensor:
+    """Eq. 13: project rendered surface points ``(P, 3)`` into the other view, compare with ``(P, 2)``."""
+    uv, z = project(K, c2w, surface_world)
+    diff = uv - target
+    err = diff.norm(dim=-1) if l2 else diff.abs().sum(-1)
+    ok = (z > 0) & torch.isfinite(err)
+    return (weight * torch.where(ok, err, torch.zeros_like(err))).sum() / ok.sum().clamp(min=1)
+
+
+def normal_loss(pred: torch.Tensor, prior: torch.Tensor) -> torch.Tensor:
+    """Eq. 15: L1 plus ``1 - cos`` between rendered and prior normals, ``(N, 3)`` each."""
+    pred = torch.nn.functional.normalize(pred, dim=-1)
+    return (pred - prior).abs().sum(-1).mean() + (1 - (pred * prior).sum(-1)).mean()
+
+
+def eikonal_loss(grad: torch.Tensor) -> torch.Tensor:
+    """``(|grad f| - 1)^2`` averaged, ``(M, 3)`` -> scalar."""
+    return (grad.norm(dim=-1) - 1).square().mean()
+
+
+def total_loss(
+    out: dict[str, torch.Tensor],
+    batch: dict,
+    config: LossConfig,
+    world_from_norm: torch.Tensor,
+    eikonal_grad: torch.Tensor | None,
+) -> dict[str, torch.Tensor]:
+    """All gated terms and their weighted sum (``"total"``)."""
+    n = int(batch[Key.RGB_RAYS])
+    terms: dict[str, torch.Tensor] = {}
+    if config.rgb > 0 and Key.RGB in batch:
+        terms["rgb"] = config.rgb * rgb_loss(out["rgb"][:n], batch[Key.RGB])
+    if Key.PRIOR_DEPTH in batch and len(batch[Key.PRIOR_DEPTH]):
+        P = len(batch[Key.PRIOR_DEPTH])
+        w = batch[Key.PRIOR_CERTAINTY] * (batch[Key.PRIOR_WEIGHT] if config.use_epipolar_weight else 1.0)
+        d_ref, d_src = out["depth"][n : n + P], out["depth"][n + P : n + 2 * P]
+        if config.depth > 0:
+            loss = relative_depth_loss(d_ref, batch[Key.PRIOR_DEPTH], w)
+            if config.depth_both_rays:
+                loss = loss + relative_depth_loss(d_src, batch[Key.PRIOR_DEPTH_SRC], w)
+            terms["depth"] = config.depth * loss
+        if config.reprojection > 0:
+            o, d = batch["rays_o"], batch["rays_d"]
+            p_ref = o[n : n + P] + d_ref[:, None] * d[n : n + P]
+            p_src = o[n + P : n + 2 * P] + d_src[:, None] * d[n + P : n + 2 * P]
+            loss = reprojection_loss(
+                transform_points(world_from_norm, p_ref),
+                batch[Key.K_SRC],
+                batch[Key.C2W_SRC],
+                batch[Key.PIXEL_SRC],
+                w,
+                config.reprojection_l2,
+            )
+            if config.reprojection_both_ways:
+                loss = loss + reprojection_loss(
+                    transform_points(world_from_norm, p_src),
+                    batch[Key.K_REF],
+                    batch[Key.C2W_REF],
+                    batch[Key.PIXEL_REF],
+                    w,
+                    config.reprojection_l2,
+                )
+            terms["reprojection"] = config.reprojection * loss
+    if config.normal > 0 and Key.NORMAL in batch:
+        terms["normal"] = config.normal * normal_loss(out["normal"][:n], batch[Key.NORMAL])
+    if config.eikonal > 0:
+        grads = out["grad"] if eikonal_grad is None else torch.cat([out["grad"], eikonal_grad])
+        terms["eikonal"] = config.eikonal * eikonal_loss(grads)
+    terms["total"] = torch.stack(list(terms.values())).sum()
+    return terms

@@ -1,0 +1,146 @@
+"""Stages ``training``, ``mesh`` and ``metrics``."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import torch
+import trimesh
+
+from sparis.data.bundle import Bundle, read_array, write_array
+from sparis.engine.config import ReconstructionConfig, to_dict
+from sparis.engine.trainer import Progress, Trainer, load_trained, resolve_device
+from sparis.mesh.extract import extract_surface, remove_small_components
+from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
+from sparis.metrics.mesh import mesh_statistics
+from sparis.metrics.visibility import submesh, visible_faces
+from sparis.pipeline.priors import read_priors
+from sparis.priors.build import view_points_world
+
+
+def run_training(
+    bundle: Bundle,
+    config: ReconstructionConfig,
+    progress: Callable[[Progress], None] | None = None,
+    should_stop: Callable[[], bool] | None = None,
+) -> dict[str, float]:
+    """Stage ``training`` (resumes from the last checkpoint of an interrupted run)."""
+    trainer = Trainer(bundle, config, progress, should_stop)
+    losses = trainer.run()
+    bundle.group["training"].attrs["config"] = to_dict(config)
+    return losses
+
+
+#: Fewer prior points than this do not bound the scene well: the whole cube is searched instead.
+MIN_BOX_POINTS = 500
+
+
+def _mesh_box(bundle: Bundle, bound: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where to look for the surface (normalised frame): around the prior points, inside the cube."""
+    to_norm = np.linalg.inv(bundle.world_from_normalised)
+    pts = (
+        [view_points_world(p, bundle.K, bundle.c2w) for p in read_priors(bundle)]
+        if bundle.is_complete("priors")
+        else []
+    )
+    pts = [p for p in pts if len(p)]
+    if sum(len(p) for p in pts) < MIN_BOX_POINTS:
+        return np.full(3, -bound), np.full(3, bound)
+    world = np.concatenate(pts)
+    norm = world @ to_norm[:3, :3].T + to_norm[:3, 3]
+    lo, hi = np.quantile(norm, 0.002, axis=0), np.quantile(norm, 0.998, axis=0)
+    pad = 0.1 * (hi - lo) + 0.05
+    return np.maximum(lo - pad, -bound), np.minimum(hi + pad, bound)
+
+
+def extract_world_mesh(
+    bundle: Bundle, config: ReconstructionConfig, resolution: int | None = None
+) -> trimesh.Trimesh:
+    """Marching cubes on the trained SDF, cleaned, coloured, in the input world frame (metres)."""
+    model = load_trained(bundle, config)
+    device = resolve_device(config.train.device)
+    lo, hi = _mesh_box(bundle, config.render.bound)
+    mesh = extract_surface(
+        model.sdf.sdf, lo, hi, resolution or config.mesh.resolution, config.mesh.chunk, device
+    )
+    mesh = remove_small_components(mesh, config.mesh.min_component_faces)
+    if len(mesh.faces) == 0:
+        return mesh
+    world = bundle.world_from_normalised
+    if config.mesh.crop_to_views:
+        views = bundle.sampling().selected
+        w, h = bundle.image_size
+        world_mesh = mesh.copy()
+        world_mesh.apply_transform(world)
+        keep = visible_faces(world_mesh, bundle.K[views], bundle.c2w[views], w, h, stride=4)
+        mesh = submesh(mesh, keep)
+    mesh.visual = trimesh.visual.ColorVisuals(mesh, vertex_colors=_vertex_colours(model, mesh, device))
+    mesh.apply_transform(world)
+    return mesh
+
+
+def _vertex_colours(model, mesh: trimesh.Trimesh, device: torch.device) -> np.ndarray:
+    """Colour field at the vertices, seen head-on (view direction = -normal), appearance of image 0."""
+    out = []
+    verts = np.asarray(mesh.vertices, dtype=np.float32)
+    for s in range(0, len(verts), 32768):
+        x = torch.as_tensor(verts[s : s + 32768], device=device)
+        _, feats, grad = model.sdf.with_gradient(x, create_graph=False)
+        n = torch.nn.functional.normalize(grad, dim=-1)
+        with torch.no_grad():
+            rgb = model.colour(feats, -n, n, torch.zeros(len(x), dtype=torch.long, device=device))
+        out.append((rgb.clamp(0, 1) * 255).round().byte().cpu().numpy())
+    rgb = np.concatenate(out) if out else np.zeros((0, 3), np.uint8)
+    return np.concatenate([rgb, np.full((len(rgb), 1), 255, np.uint8)], 1)
+
+
+def run_mesh(bundle: Bundle, config: ReconstructionConfig) -> trimesh.Trimesh:
+    """Stage ``mesh``: store the extracted mesh (world frame) in the bundle."""
+    mesh = extract_world_mesh(bundle, config)
+    with bundle.stage("mesh", resolution=config.mesh.resolution) as g:
+        write_array(g, "vertices", np.asarray(mesh.vertices, dtype=np.float64).reshape(-1, 3))
+        write_array(g, "faces", np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3))
+        visual = mesh.visual
+        has = len(mesh.faces) and isinstance(visual, trimesh.visual.ColorVisuals)
+        colours = visual.vertex_colors if has else np.zeros((len(mesh.vertices), 4), np.uint8)  # type: ignore[union-attr]
+        write_array(g, "colours", np.asarray(colours, dtype=np.uint8).reshape(-1, 4))
+        g.attrs["statistics"] = mesh_statistics(mesh)
+    return mesh
+
+
+def bundle_mesh(bundle: Bundle) -> trimesh.Trimesh:
+    g = bundle.require("mesh")
+    faces = read_array(g, "faces")
+    if len(faces) == 0:
+        return trimesh.Trimesh()
+    return trimesh.Trimesh(
+        read_array(g, "vertices"), faces, vertex_colors=read_array(g, "colours"), process=False
+    )
+
+
+def run_metrics(bundle: Bundle, config: EvalConfig | None = None) -> dict:
+    """Stage ``metrics``: the F-score family against the bundle's GT mesh (if any) and mesh statistics."""
+    mesh = bundle_mesh(bundle)
+    values: dict = {"mesh": mesh_statistics(mesh)}
+    gt = bundle.gt_mesh()
+    if gt is not None:
+        views = bundle.sampling().selected
+        w, h = bundle.image_size
+        cams = Cameras(bundle.K[views], bundle.c2w[views], w, h)
+        values.update(
+            evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, config or EvalConfig())
+        )
+    with bundle.stage("metrics") as g:
+        g.attrs["values"] = values
+    return values
+
+
+def export_mesh(mesh: trimesh.Trimesh, path: Path) -> Path:
+    """Write PLY, OBJ or GLB by the file's suffix."""
+    path = Path(path)
+    if path.suffix.lower() not in (".ply", ".obj", ".glb"):
+        raise ValueError(f"{path}: mesh format must be .ply, .obj or .glb")
+    mesh.export(path)
+    return path

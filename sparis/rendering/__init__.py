@@ -1,0 +1,1 @@
+"""Ray sampling and volume rendering (VolSDF)."""

@@ -1,0 +1,136 @@
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+
+from sparis.cli import main
+from sparis.data.bundle import Bundle
+from sparis.data.importers import load_dataset
+from sparis.data.sampling import SamplingConfig
+from sparis.engine.config import ABLATIONS, PROFILES, profile
+from sparis.engine.trainer import Cancelled, Trainer
+from sparis.models.batch import Key
+from sparis.models.losses import LossConfig, total_loss
+from sparis.pipeline.ingest import run_input
+from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.views import run_sampling
+from sparis.priors.build import PriorConfig
+from sparis.priors.matching import MatcherConfig
+
+
+@pytest.fixture
+def tiny_bundle(tiny_dataset, tmp_path):
+    bundle = Bundle.create(tmp_path / "scene.zarr")
+    run_input(bundle, load_dataset(tiny_dataset.root))
+    run_sampling(bundle, SamplingConfig())
+    config = PriorConfig(matcher=MatcherConfig(backend="sift"))
+    run_matches(bundle, config)
+    run_priors(bundle, config)
+    return bundle
+
+
+def smoke(iterations, every=10):
+    cfg = profile("smoke")
+    return dataclasses.replace(
+        cfg, train=dataclasses.replace(cfg.train, iterations=iterations, checkpoint_every=every, device="cpu")
+    )
+
+
+def test_profiles_and_ablations_are_configs():
+    assert {"smoke", "fast", "paper"} <= set(PROFILES)
+    assert PROFILES["paper"].train.iterations == 200_000 and PROFILES["paper"].field.hidden == 256
+    no_priors = profile("fast", "no_priors")
+    assert no_priors.loss.depth == 0 and no_priors.loss.reprojection == 0 and no_priors.loss.rgb == 1.0
+    assert not profile("fast", "no_epipolar_weight").loss.use_epipolar_weight
+    assert set(ABLATIONS) >= {"no_priors", "normals", "depth", "reprojection", "all"}
+    with pytest.raises(ValueError, match="unknown profile"):
+        profile("slow")
+
+
+def test_loss_terms_are_gated_by_keys_and_weights():
+    out = {
+        "rgb": torch.zeros(4, 3),
+        "depth": torch.ones(4),
+        "normal": torch.zeros(4, 3),
+        "grad": torch.ones(8, 3),
+    }
+    batch = {Key.RGB_RAYS: 4, Key.RGB: torch.ones(4, 3)}
+    terms = total_loss(out, batch, LossConfig(), torch.eye(4), None)
+    assert set(terms) == {"rgb", "eikonal", "total"}  # no prior or normal keys: no such terms
+    terms = total_loss(out, batch, LossConfig(eikonal=0.0), torch.eye(4), None)
+    assert set(terms) == {"rgb", "total"} and terms["rgb"].item() == pytest.approx(1.0)
+
+
+def test_training_lowers_the_colour_loss(tiny_bundle):
+    trainer = Trainer(tiny_bundle, smoke(60))
+    first = np.mean([trainer.step()["rgb"] for _ in range(10)])
+    for _ in range(40):
+        trainer.step()
+    last = np.mean([trainer.step()["rgb"] for _ in range(10)])
+    assert last < first
+
+
+def test_killed_run_resumes_from_its_checkpoint_and_ends_the_same(tiny_bundle, tmp_path):
+    straight = Trainer(tiny_bundle, smoke(20))
+    straight.run()
+    reference = {k: v.clone() for k, v in straight.model.state_dict().items()}
+
+    calls = {"n": 0}
+
+    def stop_at_ten() -> bool:
+        calls["n"] += 1
+        return calls["n"] > 10
+
+    # Start training afresh (forget the finished stage), and stop it after 10 iterations.
+    tiny_bundle.group.attrs["stages"] = {k: v for k, v in tiny_bundle.stages.items() if k != "training"}
+    with pytest.raises(Cancelled):
+        Trainer(tiny_bundle, smoke(20), should_stop=stop_at_ten).run()
+    assert tiny_bundle.status("training") == "running"
+    assert tiny_bundle.group["training"].attrs["iteration"] == 10
+    resumed = Trainer(tiny_bundle, smoke(20))
+    resumed.run()
+    assert resumed.iteration == 20 and tiny_bundle.is_complete("training")
+    # Same data order and random state: the resumed weights match the uninterrupted run up to float
+    # summation order in the threaded backward pass.
+    for k, v in resumed.model.state_dict().items():
+        diff = (v - reference[k]).abs().max().item()
+        assert diff < 1e-3 * max(1.0, reference[k].abs().max().item()), (k, diff)
+
+
+def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
+    out = tmp_path / "out"
+    args = [
+        "reconstruct",
+        str(tiny_dataset.root),
+        "--output",
+        str(out),
+        "--profile",
+        "smoke",
+        "--matcher",
+        "sift",
+        "--iterations",
+        "40",
+        "--device",
+        "cpu",
+    ]
+    assert main(args) == 0
+    metrics = json.loads(capsys.readouterr().out)
+    assert {"fscore", "accuracy", "completeness", "mesh", "seconds"} <= set(metrics)
+    assert (out / "scene.zarr").exists() and (out / "metrics.json").exists()
+    mesh = trimesh.load(out / "mesh.ply")
+    assert len(mesh.faces) > 0
+    # The mesh is in the input world frame: inside the toy room (a 2.4 m cube from the origin).
+    assert mesh.bounds[0].min() > -0.3 and mesh.bounds[1].max() < 2.7
+    # A second run finds every stage complete and only rewrites the outputs.
+    assert main(args) == 0
+    again = json.loads(capsys.readouterr().out)
+    assert again["seconds"] == {} and again["fscore"] == metrics["fscore"]
+    # Re-extraction at another resolution and format.
+    assert (
+        main(["mesh", str(out / "scene.zarr"), "--resolution", "32", "--format", "obj", "--profile", "smoke"])
+        == 0
+    )
+    assert (out / "mesh.obj").exists()
