@@ -61,6 +61,17 @@ def load_json(path: Path) -> dict:
     return doc
 
 
+def frame_entries(doc: dict, path: Path) -> list[dict]:
+    """The ``frames`` list of a camera file, each entry an object, or a clear error."""
+    frames = doc.get("frames")
+    if not isinstance(frames, list):
+        raise DatasetError("invalid_field", "expected a list of frames", file=path, field="frames")
+    for i, f in enumerate(frames):
+        if not isinstance(f, dict):
+            raise DatasetError("invalid_field", "expected an object", file=path, field=f"frames[{i}]")
+    return frames
+
+
 def read_native(root: Path) -> Dataset:
     """Read a native dataset folder (values are checked by ``sparis.data.validate``)."""
     root = Path(root)
@@ -68,14 +79,9 @@ def read_native(root: Path) -> Dataset:
     doc = load_json(path)
     if doc.get("format") != FORMAT:
         raise DatasetError("invalid_field", f"must be {FORMAT!r}", file=path, field="format")
-    frames_doc = doc.get("frames")
-    if not isinstance(frames_doc, list):
-        raise DatasetError("invalid_field", "expected a list of frames", file=path, field="frames")
     frames = []
-    for i, f in enumerate(frames_doc):
+    for i, f in enumerate(frame_entries(doc, path)):
         where = f"frames[{i}]"
-        if not isinstance(f, dict):
-            raise DatasetError("invalid_field", "expected an object", file=path, field=where)
         try:
             width, height = int(f["width"]), int(f["height"])
             image = f["image"]

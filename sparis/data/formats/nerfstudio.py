@@ -14,7 +14,7 @@ import numpy as np
 
 from sparis.data.dataset import Dataset, Frame, intrinsics, parse_matrix
 from sparis.data.errors import DatasetError
-from sparis.data.formats.native import load_json
+from sparis.data.formats.native import frame_entries, load_json
 from sparis.geometry.conventions import HALF_PIXEL_CONVENTION_SHIFT, opengl_to_opencv_c2w
 
 FILENAME = "transforms.json"
@@ -76,9 +76,6 @@ def read_transforms(root: Path, path: Path | None = None) -> Dataset:
     root = Path(root)
     path = Path(path) if path else root / FILENAME
     doc = load_json(path)
-    frames_doc = doc.get("frames")
-    if not isinstance(frames_doc, list):
-        raise DatasetError("invalid_field", "expected a list of frames", file=path, field="frames")
     conversions = ["camera axes OpenGL -> OpenCV", "principal point -0.5 px (pixel centre convention)"]
     applied = np.eye(4)
     if "applied_transform" in doc:
@@ -86,10 +83,8 @@ def read_transforms(root: Path, path: Path | None = None) -> Dataset:
         conversions.append("undid applied_transform (poses back in the source's original world frame)")
     inv_applied = np.linalg.inv(applied)
     frames = []
-    for i, f in enumerate(frames_doc):
+    for i, f in enumerate(frame_entries(doc, path)):
         where = f"frames[{i}]"
-        if not isinstance(f, dict):
-            raise DatasetError("invalid_field", "expected an object", file=path, field=where)
         model = str(f.get("camera_model", doc.get("camera_model", "OPENCV")))
         if model not in SUPPORTED_MODELS:
             raise DatasetError(

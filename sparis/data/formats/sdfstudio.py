@@ -11,7 +11,7 @@ import numpy as np
 
 from sparis.data.dataset import Dataset, Frame, parse_matrix
 from sparis.data.errors import DatasetError
-from sparis.data.formats.native import load_json
+from sparis.data.formats.native import frame_entries, load_json
 from sparis.geometry.conventions import HALF_PIXEL_CONVENTION_SHIFT
 
 FILENAME = "meta_data.json"
@@ -39,14 +39,11 @@ def read_sdfstudio(root: Path) -> Dataset:
         raise DatasetError(
             "invalid_field", "must be a similarity with positive scale", file=path, field="worldtogt"
         )
-    frames_doc = doc.get("frames")
-    if not isinstance(frames_doc, list):
-        raise DatasetError("invalid_field", "expected a list of frames", file=path, field="frames")
     frames = []
-    for i, f in enumerate(frames_doc):
+    for i, f in enumerate(frame_entries(doc, path)):
         where = f"frames[{i}]"
-        if not isinstance(f, dict) or "rgb_path" not in f:
-            raise DatasetError("invalid_field", "expected an object with rgb_path", file=path, field=where)
+        if "rgb_path" not in f:
+            raise DatasetError("invalid_field", "missing rgb_path", file=path, field=where)
         c2w_n = parse_matrix(f.get("camtoworld"), (4, 4), file=path, field=f"{where}.camtoworld")
         K4 = parse_matrix(f.get("intrinsics"), (4, 4), file=path, field=f"{where}.intrinsics")
         c2w = world_to_gt @ c2w_n
