@@ -10,6 +10,8 @@ import torch
 import trimesh
 from skimage.measure import marching_cubes
 
+from sparis.mesh.topology import component_labels, submesh
+
 BLOCK = 64  #: cells per block side
 COARSE = 9  #: SDF samples per block side for the skip test
 SKIP_MARGIN = 1.5  #: a block is skipped when min |sdf| exceeds this times the coarse-sample spacing * sqrt 3
@@ -82,8 +84,6 @@ def remove_small_components(mesh: trimesh.Trimesh, min_fraction: float) -> trime
     """Drop connected parts with fewer than ``min_fraction`` of the faces (floaters)."""
     if len(mesh.faces) == 0 or min_fraction <= 0:
         return mesh
-    parts = mesh.split(only_watertight=False)
-    keep = [p for p in parts if len(p.faces) >= min_fraction * len(mesh.faces)]
-    out = trimesh.util.concatenate(keep) if keep else trimesh.Trimesh()
-    assert isinstance(out, trimesh.Trimesh)
-    return out
+    labels = component_labels(mesh)
+    sizes = np.bincount(labels)
+    return submesh(mesh, sizes[labels] >= min_fraction * len(mesh.faces))

@@ -7,8 +7,9 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
+from sparis.mesh.topology import submesh
 from sparis.metrics.mesh import SurfacePoints, mesh_statistics, point_metrics, surface_points
-from sparis.metrics.visibility import crop_to_box, frustum_faces, submesh, visible_faces
+from sparis.metrics.visibility import crop_to_box, frustum_faces, visible_faces
 
 PROTOCOLS = ("neuris", "replica", "none")
 

@@ -19,6 +19,8 @@ import numpy as np
 import trimesh
 from scipy.spatial import cKDTree
 
+from sparis.mesh.topology import component_labels
+
 
 @dataclass(frozen=True)
 class SurfacePoints:
@@ -100,11 +102,11 @@ def point_metrics(pred: SurfacePoints, gt: SurfacePoints, threshold: float = 0.0
 
 def mesh_statistics(mesh: trimesh.Trimesh) -> dict:
     """Facts about a mesh that need no ground truth."""
-    components = mesh.split(only_watertight=False) if len(mesh.faces) else []
+    labels = component_labels(mesh)
     return {
         "vertices": len(mesh.vertices),
         "faces": len(mesh.faces),
-        "components": len(components),
+        "components": int(labels.max()) + 1 if len(labels) else 0,
         "watertight": bool(mesh.is_watertight) if len(mesh.faces) else False,
         "area_m2": float(mesh.area),
         "bounds_m": mesh.bounds.tolist() if len(mesh.vertices) else None,

@@ -11,6 +11,7 @@ import torch
 import trimesh
 
 from sparis.geometry.camera import camera_rays, pixel_grid, project
+from sparis.mesh.topology import submesh
 
 
 def _intersector(mesh: trimesh.Trimesh):
@@ -82,10 +83,3 @@ def crop_to_box(mesh: trimesh.Trimesh, box: np.ndarray, scale: float = 1.1) -> t
     centre, half = box.mean(0), (box[1] - box[0]) / 2 * scale
     keep = np.all(np.abs(mesh.triangles_center - centre) <= half, axis=1)
     return submesh(mesh, keep)
-
-
-def submesh(mesh: trimesh.Trimesh, keep: np.ndarray) -> trimesh.Trimesh:
-    """The faces of ``mesh`` where ``keep`` is True (vertices re-indexed)."""
-    out = mesh.submesh([np.flatnonzero(keep)], append=True) if keep.any() else trimesh.Trimesh()
-    assert isinstance(out, trimesh.Trimesh)
-    return out

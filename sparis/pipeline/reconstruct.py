@@ -13,9 +13,10 @@ from sparis.data.bundle import Bundle, read_array, write_array
 from sparis.engine.config import ReconstructionConfig, to_dict
 from sparis.engine.trainer import Progress, Trainer, load_trained, resolve_device
 from sparis.mesh.extract import extract_surface, remove_small_components
+from sparis.mesh.topology import submesh
 from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
 from sparis.metrics.mesh import mesh_statistics
-from sparis.metrics.visibility import submesh, visible_faces
+from sparis.metrics.visibility import visible_faces
 from sparis.pipeline.priors import read_priors
 from sparis.priors.build import view_points_world
 
