@@ -115,9 +115,8 @@ def test_correspondences_from_gt_depth_land_on_the_same_point(small_room):
         # Unoccluded points (most of them) are hit exactly; occluded ones are hit in front.
         visible = gap < 1e-6
         assert visible.mean() > 0.5
-        assert (
-            t[~visible] < (X[inside].numpy()[~visible] - o[0].numpy()[~visible]).__pow__(2).sum(1) ** 0.5
-        ).all()
+        distance = np.linalg.norm(X[inside].numpy() - o[0].numpy(), axis=1)
+        assert (t[~visible] < distance[~visible]).all()
         checked += int(visible.sum())
     assert checked > 1000
 
