@@ -30,8 +30,8 @@ def run_matches(
     bundle: Bundle, config: PriorConfig, progress: Callable[[int, int], None] | None = None
 ) -> None:
     """Stage ``matches``: match the selected views' pairs and store them ragged (flat arrays + offsets)."""
-    views = bundle.sampling().selected.tolist()
-    pairs = select_pairs(views, bundle.sampling().overlap, config)
+    sampling = bundle.sampling()
+    pairs = select_pairs(sampling.selected.tolist(), sampling.overlap, config)
     matcher = make_matcher(config.matcher)
     start = time.perf_counter()
     result = match_pairs(bundle.image, pairs, bundle.K, bundle.c2w, matcher, config, progress)

@@ -124,15 +124,15 @@ def bundle_mesh(bundle: Bundle) -> trimesh.Trimesh:
 def run_metrics(bundle: Bundle, config: EvalConfig | None = None) -> dict:
     """Stage ``metrics``: the F-score family against the bundle's GT mesh (if any) and mesh statistics."""
     mesh = bundle_mesh(bundle)
-    values: dict = {"mesh": mesh_statistics(mesh)}
     gt = bundle.gt_mesh()
-    if gt is not None:
+    if gt is None:
+        values: dict = {"mesh": mesh_statistics(mesh)}
+    else:
         views = bundle.sampling().selected
         w, h = bundle.image_size
         cams = Cameras(bundle.K[views], bundle.c2w[views], w, h)
-        values.update(
-            evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, config or EvalConfig())
-        )
+        values = evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, config or EvalConfig())
+        values["mesh"] = values.pop("pred_mesh")
     with bundle.stage("metrics") as g:
         g.attrs["values"] = values
     return values
