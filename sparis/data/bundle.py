@@ -200,6 +200,10 @@ class Bundle:
         """``(V, 4, 4)`` camera-to-world poses in the input world frame (OpenCV axes, metres)."""
         return np.asarray(_array(self.require("input"), "c2w")[:])
 
+    def has_extra(self, name: str) -> bool:
+        """Whether the input carries the optional array ``name`` (without reading it)."""
+        return name in self.require("input")
+
     def extra(self, name: str, view: int | None = None) -> np.ndarray | None:
         """An optional input array (``depth``, ``normals``, ``mask``) for one view or all; None if absent."""
         group = self.require("input")

@@ -81,10 +81,8 @@ class Trainer:
     def _normal_priors(self) -> dict[int, torch.Tensor] | None:
         """Camera-frame normal maps (input maps, else ONNX estimates) rotated into the world frame."""
         maps: dict[int, np.ndarray] = {}
-        if self.bundle.extra("normals", 0) is not None:
-            all_maps = self.bundle.extra("normals")
-            assert all_maps is not None
-            maps = {v: all_maps[v] for v in self.views}
+        if self.bundle.has_extra("normals"):
+            maps = {v: self.bundle.extra("normals", v) for v in self.views}  # type: ignore[misc]
         elif self.bundle.is_complete("priors") and "normals" in self.bundle.require("priors"):
             g = self.bundle.require("priors")
             est = read_array(g, "normals")

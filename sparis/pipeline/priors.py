@@ -125,9 +125,7 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
             write_array(g, "normals", normals.astype(np.float16), per_view=True)
             g.attrs["normal_views"] = views
         normal_source = (
-            "onnx"
-            if normal_model is not None
-            else ("input" if bundle.extra("normals", 0) is not None else "none")
+            "onnx" if normal_model is not None else ("input" if bundle.has_extra("normals") else "none")
         )
         summary["normal_source"] = normal_source
         g.attrs.update(
