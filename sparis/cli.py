@@ -212,11 +212,11 @@ def _cmd_reconstruct(args: argparse.Namespace) -> int:
         print(f"{stage:<9} done in {seconds:7.1f} s", file=sys.stderr, flush=True)
 
     def progress(p) -> None:
-        if p.iteration % 25 == 0 or p.iteration == p.total:
+        if p.stage != "training" or p.iteration % 25 == 0 or p.iteration == p.total:
             end = "\n" if p.iteration == p.total else ""
+            loss = f"  loss {p.losses['total']:.4f}" if "total" in p.losses else ""
             print(
-                f"\rtraining  {p.iteration}/{p.total}  loss {p.losses.get('total', 0):.4f}  "
-                f"eta {p.eta_s:5.0f} s",
+                f"\r{p.stage:<9} {p.iteration}/{p.total}{loss}  eta {p.eta_s:5.0f} s",
                 end=end,
                 file=sys.stderr,
                 flush=True,
@@ -234,6 +234,28 @@ def _cmd_reconstruct(args: argparse.Namespace) -> int:
     except (DatasetError, BundleError, MatcherUnavailable) as err:
         raise CliError(str(err)) from None
     print(json.dumps(metrics))
+    return 0
+
+
+def _settings(args: argparse.Namespace, **names: str):
+    """Service settings: the flags given override ``SPARIS_*`` environment variables."""
+    from pydantic import ValidationError
+
+    from service.settings import Settings
+
+    given = {key: getattr(args, flag) for key, flag in names.items() if getattr(args, flag) is not None}
+    try:
+        return Settings(**given)
+    except ValidationError as err:
+        first = err.errors()[0]
+        where = ".".join(str(p) for p in first["loc"])
+        raise CliError(f"setting {where} (flag or SPARIS_{where.upper()}): {first['msg']}") from None
+
+
+def _cmd_serve(args: argparse.Namespace) -> int:
+    from service.main import serve
+
+    serve(_settings(args, host="host", port="port", data_dir="data", slots="slots"))
     return 0
 
 
@@ -399,6 +421,15 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("bundle", help="SCENE.zarr, an fsspec URL or an exported .zip")
     info.add_argument("--json", action="store_true", help="print JSON")
     info.set_defaults(run=_cmd_info)
+
+    serve = sub.add_parser("serve", help="run the job service (REST API; settings also from SPARIS_* env)")
+    serve.add_argument("--host", default=None, help="address to listen on (127.0.0.1)")
+    serve.add_argument("--port", type=_positive("--port", 1), default=None, help="port (8000)")
+    serve.add_argument("--data", default=None, help="data folder: jobs database, uploads, bundles")
+    serve.add_argument(
+        "--slots", type=_positive("--slots", 1), default=None, help="jobs that run at once (1)"
+    )
+    serve.set_defaults(run=_cmd_serve)
     return parser
 
 

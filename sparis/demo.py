@@ -27,7 +27,7 @@ def main(out: Path = Path("out/demo")) -> int:
         print(f"  {stage:<9} {seconds:7.1f} s", file=sys.stderr, flush=True)
 
     def progress(p) -> None:
-        if p.iteration % 100 == 0:
+        if p.stage == "training" and p.iteration % 100 == 0:
             print(f"  training  {p.iteration}/{p.total}, eta {p.eta_s:.0f} s", file=sys.stderr, flush=True)
 
     metrics = reconstruct(room, out / "result", JobOptions(profile="fast"), report=report, progress=progress)

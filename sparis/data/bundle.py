@@ -163,6 +163,16 @@ class Bundle:
         record.update(status="complete", finished=_now())
         self._set_stage(name, record)
 
+    def reset(self, stage: str) -> None:
+        """Forget ``stage`` and every later one, so a resumed run redoes them (a restart from a stage)."""
+        if stage not in STAGES:
+            raise ValueError(f"unknown stage {stage!r}; stages are {STAGES}")
+        drop = STAGES[STAGES.index(stage) :]
+        for name in drop:
+            if name in self.group:
+                del self.group[name]
+        self.group.attrs["stages"] = cast(Any, {k: v for k, v in self.stages.items() if k not in drop})
+
     def require(self, stage: str) -> zarr.Group:
         if not self.is_complete(stage):
             raise BundleError(f"{self.url}: stage {stage!r} is {self.status(stage)}; run it first")

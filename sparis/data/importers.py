@@ -11,7 +11,6 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import torch
 from PIL import Image as PILImage
 
 from sparis.data.dataset import Dataset
@@ -23,7 +22,6 @@ from sparis.data.formats.nerfstudio import read_transforms
 from sparis.data.formats.replica import read_replica
 from sparis.data.formats.scannet import read_scannet
 from sparis.data.formats.sdfstudio import read_sdfstudio
-from sparis.geometry.transforms import rotation_error
 
 FORMATS: dict[str, Callable[..., Dataset]] = {
     "native": read_native,
@@ -36,6 +34,13 @@ FORMATS: dict[str, Callable[..., Dataset]] = {
 }
 #: Largest |R^T R - I| or |det R - 1| accepted for a pose's rotation.
 RIGID_TOLERANCE = 1e-4
+
+
+def rotation_error(c2w: np.ndarray) -> float:
+    """Largest of ``|R^T R - I|`` and ``|det R - 1|`` for the ``(4, 4)`` pose's rotation (numpy: the data
+    layer stays torch-free for the service's API process)."""
+    R = np.asarray(c2w, dtype=np.float64)[:3, :3]
+    return float(max(np.abs(R.T @ R - np.eye(3)).max(), abs(np.linalg.det(R) - 1.0)))
 
 
 def detect_format(root: Path) -> str:
@@ -104,7 +109,7 @@ def validate(dataset: Dataset, check_images: bool = True) -> None:
             raise DatasetError(
                 "non_finite_pose", "pose has NaN or infinite values", file=f.image, field=f"{where}.c2w"
             )
-        err = float(rotation_error(torch.from_numpy(np.asarray(f.c2w, dtype=np.float64))))
+        err = rotation_error(f.c2w)
         bottom_ok = np.allclose(f.c2w[3], [0, 0, 0, 1], atol=RIGID_TOLERANCE)
         if err > RIGID_TOLERANCE or not bottom_ok:
             raise DatasetError(

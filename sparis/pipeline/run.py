@@ -7,35 +7,20 @@ import dataclasses
 import json
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 from sparis.data.bundle import Bundle, read_attr
 from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
 from sparis.engine.config import ReconstructionConfig, profile
-from sparis.engine.trainer import Progress
+from sparis.engine.trainer import Cancelled, Progress
 from sparis.pipeline.ingest import run_input
+from sparis.pipeline.options import JobOptions
 from sparis.pipeline.priors import run_matches, run_priors
 from sparis.pipeline.reconstruct import bundle_mesh, export_mesh, run_mesh, run_metrics, run_training
 from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig
 from sparis.priors.matching import MatcherConfig
-
-
-@dataclass(frozen=True)
-class JobOptions:
-    """What a user chooses for a reconstruction (the CLI flags and, later, the job options)."""
-
-    profile: str = "fast"  #: smoke | fast | paper
-    views: int | None = None  #: number of views to use (None: all)
-    sampling: str | None = None  #: all | uniform | coverage (default: coverage with views, else all)
-    matcher: str = "xfeat"  #: xfeat | sift | onnx
-    onnx_model: str | None = None  #: dense matcher model for matcher onnx
-    iterations: int | None = None  #: override the profile's training iterations
-    ablation: str | None = None  #: a loss ablation (sparis.engine.config.ABLATIONS)
-    angular_filter: bool = True  #: False: the "without angular filter" ablation
-    device: str = "auto"  #: torch device
 
 
 def configs(options: JobOptions) -> tuple[SamplingConfig, PriorConfig, ReconstructionConfig]:
@@ -64,10 +49,15 @@ def reconstruct(
     gt_mesh: Path | None = None,
     report: Callable[[str, float, dict], None] | None = None,
     progress: Callable[[Progress], None] | None = None,
+    started: Callable[[str], None] | None = None,
+    should_stop: Callable[[], bool] | None = None,
 ) -> dict:
     """Run (or resume) a job writing ``output/scene.zarr``, ``output/mesh.ply`` and ``output/metrics.json``.
 
-    ``report(stage, seconds, info)`` is called as each stage finishes; ``progress`` during training.
+    ``started(stage)`` and ``report(stage, seconds, info)`` are called as each stage starts and finishes;
+    ``progress`` during matching and training. ``should_stop`` is polled between stages and during
+    training; when it says stop, :class:`~sparis.engine.trainer.Cancelled` is raised (finished stages and
+    the last checkpoint stay in the bundle).
     """
     output = Path(output)
     output.mkdir(parents=True, exist_ok=True)
@@ -87,20 +77,26 @@ def reconstruct(
     else:
         bundle = Bundle.create(url)
     if not bundle.is_complete("input"):
+        if started:
+            started("input")
         start = time.perf_counter()
         run_input(bundle, load_dataset(Path(input_path)), gt_mesh=gt_mesh)
         done("input", start)
     steps: list[tuple[str, Callable[[], object]]] = [
         ("sampling", lambda: run_sampling(bundle, sampling)),
-        ("matches", lambda: run_matches(bundle, priors)),
+        ("matches", lambda: run_matches(bundle, priors, _pair_progress(progress))),
         ("priors", lambda: run_priors(bundle, priors)),
-        ("training", lambda: run_training(bundle, recon, progress)),
+        ("training", lambda: run_training(bundle, recon, progress, should_stop)),
         ("mesh", lambda: run_mesh(bundle, recon)),
         ("metrics", lambda: run_metrics(bundle)),
     ]
     for stage, fn in steps:
         if bundle.is_complete(stage):
             continue
+        if should_stop and should_stop():
+            raise Cancelled(f"cancelled before stage {stage}")
+        if started:
+            started(stage)
         start = time.perf_counter()
         result = fn()
         done(stage, start, result if isinstance(result, dict) else {})
@@ -109,3 +105,17 @@ def reconstruct(
     metrics = {**values, "seconds": timings, "profile": options.profile}
     (output / "metrics.json").write_text(json.dumps(metrics, indent=1))
     return metrics
+
+
+def _pair_progress(progress: Callable[[Progress], None] | None) -> Callable[[int, int], None] | None:
+    """Matching reports pairs done as :class:`Progress` of stage ``matches``."""
+    if progress is None:
+        return None
+    begin = time.perf_counter()
+
+    def report(done: int, total: int) -> None:
+        spent = time.perf_counter() - begin
+        eta = spent / done * (total - done) if done else 0.0
+        progress(Progress("matches", done, total, {}, eta))
+
+    return report

@@ -1,0 +1,330 @@
+"""``Client`` and ``Job``: submit a dataset, follow it, fetch its results."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+import time
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+from typing import IO, Any
+
+import httpx
+
+from sparis_client.errors import ApiError, ClientError, JobFailed, TransportError, from_response
+
+ARCHIVE_SUFFIXES = (".zip", ".tar", ".tar.gz", ".tgz", ".tar.bz2", ".tar.xz")
+TERMINAL = ("succeeded", "failed", "canceled")
+#: Answers worth retrying: the server is restarting, overloaded or briefly unavailable.
+RETRY_STATUS = (502, 503, 504)
+
+Files = Mapping[str, bytes | str | Path]
+
+
+def _sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as fh:
+        while chunk := fh.read(1 << 20):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
+class Client:
+    """A Sparis server at ``url``; ``token`` is the bearer token when the server has auth on."""
+
+    def __init__(
+        self,
+        url: str = "http://127.0.0.1:8000",
+        token: str | None = None,
+        timeout: float = 120.0,
+        retries: int = 5,
+        backoff_s: float = 0.5,
+        transport: httpx.BaseTransport | None = None,
+    ):
+        headers = {"Authorization": f"Bearer {token}"} if token else {}
+        self.url = url.rstrip("/")
+        self.retries, self.backoff_s = retries, backoff_s
+        self.http = httpx.Client(base_url=self.url, headers=headers, timeout=timeout, transport=transport)
+
+    def close(self) -> None:
+        self.http.close()
+
+    def __enter__(self) -> Client:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- transport ----------------------------------------------------------------------------------
+
+    def request(self, method: str, path: str, *, idempotent: bool = True, **kwargs: Any) -> httpx.Response:
+        """One call; connection failures (and 502-504) are retried with backoff when it is safe to."""
+        for attempt in range(self.retries + 1):
+            try:
+                response = self.http.request(method, path, **kwargs)
+            except httpx.ConnectError as err:  # nothing was sent: always safe to retry
+                failure: Exception = err
+            except httpx.TransportError as err:
+                if not idempotent:
+                    raise TransportError(f"{method} {path}: {err}") from None
+                failure = err
+            else:
+                if response.status_code in RETRY_STATUS and idempotent and attempt < self.retries:
+                    failure = ApiError(response.status_code, "unavailable", response.text[:200])
+                elif response.is_error:
+                    raise _error(response)
+                else:
+                    return response
+            if attempt == self.retries:
+                raise TransportError(f"{method} {self.url}{path}: {failure}") from None
+            time.sleep(self.backoff_s * 2**attempt)
+            for value in kwargs.values():  # rewind file bodies before sending them again
+                if hasattr(value, "seek"):
+                    value.seek(0)
+        raise AssertionError("unreachable")
+
+    def json(self, method: str, path: str, **kwargs: Any) -> Any:
+        return self.request(method, path, **kwargs).json()
+
+    # --- service ------------------------------------------------------------------------------------
+
+    def health(self) -> dict:
+        return self.json("GET", "/v1/health")
+
+    def info(self) -> dict:
+        return self.json("GET", "/v1/info")
+
+    def options(self) -> list[dict]:
+        return self.json("GET", "/v1/options")["options"]
+
+    def jobs(self, status: str | None = None, limit: int = 50, offset: int = 0) -> list[Job]:
+        params: dict[str, Any] = {"limit": limit, "offset": offset}
+        if status:
+            params["status"] = status
+        return [Job(self, j) for j in self.json("GET", "/v1/jobs", params=params)["jobs"]]
+
+    def job(self, job_id: str) -> Job:
+        return Job(self, self.json("GET", f"/v1/jobs/{job_id}"))
+
+    def submit(
+        self,
+        source: str | Path | Files,
+        options: Mapping[str, Any] | None = None,
+        gt_mesh: str | Path | None = None,
+        resume: str | None = None,
+    ) -> Job:
+        """Submit a dataset: a folder (uploaded file by file, each retried and checksummed; ``resume``
+        with a job id skips what already arrived), a ``.zip``/``.tar`` archive (one multipart request),
+        or a mapping of dataset paths to bytes or files. Returns the queued job."""
+        options = dict(options or {})
+        if isinstance(source, (str, Path)) and Path(source).is_file():
+            if not str(source).lower().endswith(ARCHIVE_SUFFIXES):
+                raise ClientError(f"{source}: not a dataset folder or a .zip/.tar archive")
+            return self._submit_archive(Path(source), options, gt_mesh)
+        if isinstance(source, (str, Path)):
+            root = Path(source)
+            if not root.is_dir():
+                raise ClientError(f"{root}: no such folder or archive")
+            files: dict[str, bytes | str | Path] = {
+                p.relative_to(root).as_posix(): p for p in sorted(root.rglob("*")) if p.is_file()
+            }
+        else:
+            files = dict(source)
+        if not files:
+            raise ClientError("no files to submit")
+        job = (
+            self.job(resume)
+            if resume
+            else Job(self, self.json("POST", "/v1/jobs", json={"options": options}, idempotent=False))
+        )
+        have = {f["name"]: f["sha256"] for f in job.files()}
+        for name, value in files.items():
+            self._put(job.id, name, value, have)
+        if gt_mesh is not None:
+            suffix = Path(gt_mesh).suffix.lower()
+            self._put(job.id, f"_gt_mesh{suffix}", Path(gt_mesh), have)
+        job.data = self.json("POST", f"/v1/jobs/{job.id}/commit")
+        return job
+
+    def _put(self, job_id: str, name: str, value: bytes | str | Path, have: Mapping[str, str]) -> None:
+        if isinstance(value, bytes):
+            digest = hashlib.sha256(value).hexdigest()
+        else:
+            digest = _sha256(Path(value))
+        if have.get(name) == digest:
+            return  # arrived in an earlier try
+        headers = {"Content-SHA256": digest, "Content-Type": "application/octet-stream"}
+        path = f"/v1/jobs/{job_id}/files/{name}"
+        if isinstance(value, bytes):
+            self.request("PUT", path, content=value, headers=headers)
+            return
+        with open(value, "rb") as fh:
+            self.request("PUT", path, content=_FileBody(fh), headers=headers)
+
+    def _submit_archive(self, archive: Path, options: dict, gt_mesh: str | Path | None) -> Job:
+        with open(archive, "rb") as fh:
+            parts: list[tuple[str, tuple[str, IO[bytes], str]]] = [
+                ("archive", (archive.name, fh, "application/octet-stream"))
+            ]
+            mesh_fh = open(gt_mesh, "rb") if gt_mesh else None
+            try:
+                if mesh_fh is not None:
+                    parts.append(("gt_mesh", (Path(str(gt_mesh)).name, mesh_fh, "application/octet-stream")))
+                body = self.json(
+                    "POST", "/v1/jobs", files=parts, data={"options": json.dumps(options)}, idempotent=False
+                )
+            finally:
+                if mesh_fh is not None:
+                    mesh_fh.close()
+        return Job(self, body)
+
+
+class _FileBody:
+    """A file streamed in 1 MiB chunks that :meth:`Client.request` can rewind for a retry."""
+
+    def __init__(self, fh: IO[bytes]):
+        self.fh = fh
+
+    def __iter__(self) -> Iterator[bytes]:
+        while chunk := self.fh.read(1 << 20):
+            yield chunk
+
+    def seek(self, offset: int) -> None:
+        self.fh.seek(offset)
+
+
+def _error(response: httpx.Response) -> ApiError:
+    try:
+        body = response.json()
+    except ValueError:
+        body = {"code": "http_error", "detail": response.text[:200]}
+    return from_response(response.status_code, body if isinstance(body, dict) else {})
+
+
+class Job:
+    """A job on the server; ``data`` is its last known state (``refresh()`` fetches it again)."""
+
+    def __init__(self, client: Client, data: dict):
+        self.client, self.data = client, data
+
+    @property
+    def id(self) -> str:
+        return str(self.data["id"])
+
+    @property
+    def status(self) -> str:
+        return str(self.data["status"])
+
+    def __repr__(self) -> str:
+        return f"Job({self.id}, {self.status}, {self.data.get('stage')}, {self.data.get('progress', 0):.0%})"
+
+    def refresh(self) -> dict:
+        self.data = self.client.json("GET", f"/v1/jobs/{self.id}")
+        return self.data
+
+    def files(self) -> list[dict]:
+        return self.client.json("GET", f"/v1/jobs/{self.id}/files")["files"]
+
+    def wait(
+        self, progress: bool = False, poll_s: float = 1.0, timeout_s: float | None = None, check: bool = True
+    ) -> dict:
+        """Block until the job ends; ``progress`` draws a bar per stage on stderr. Raises
+        :class:`JobFailed` if it failed or was canceled (unless ``check=False``)."""
+        start = time.monotonic()
+        bar = _Bar(sys.stderr) if progress else None
+        while True:
+            job = self.refresh()
+            if bar:
+                bar.show(job)
+            if job["status"] in TERMINAL:
+                break
+            if timeout_s is not None and time.monotonic() - start > timeout_s:
+                raise ClientError(f"job {self.id} still {job['status']} after {timeout_s} s")
+            time.sleep(poll_s)
+        if bar:
+            bar.close()
+        if check and job["status"] != "succeeded":
+            raise JobFailed(job)
+        return job
+
+    def logs(self, since: int = 0) -> list[str]:
+        return [
+            line["line"]
+            for line in self.client.json("GET", f"/v1/jobs/{self.id}/logs", params={"since": since})["lines"]
+        ]
+
+    def events(self) -> Iterator[tuple[str, dict]]:
+        """Server-sent events as ``(event, data)``: ``job`` on each change, ``log`` per line; ends with
+        the job."""
+        with self.client.http.stream("GET", f"/v1/jobs/{self.id}/events", timeout=None) as response:
+            if response.is_error:
+                response.read()
+                raise _error(response)
+            event, data = "message", ""
+            for line in response.iter_lines():
+                if not line:
+                    if data:
+                        yield event, json.loads(data)
+                    event, data = "message", ""
+                elif line.startswith("event:"):
+                    event = line[6:].strip()
+                elif line.startswith("data:"):
+                    data += line[5:].strip()
+
+    def cancel(self) -> dict:
+        self.data = self.client.json("POST", f"/v1/jobs/{self.id}/cancel")
+        return self.data
+
+    def restart(self, from_stage: str | None = None) -> dict:
+        self.data = self.client.json("POST", f"/v1/jobs/{self.id}/restart", json={"from_stage": from_stage})
+        return self.data
+
+    def delete(self) -> None:
+        self.client.request("DELETE", f"/v1/jobs/{self.id}")
+
+    def metrics(self) -> dict:
+        return self.client.json("GET", f"/v1/jobs/{self.id}/metrics")
+
+    def download_mesh(self, path: str | Path, format: str | None = None) -> Path:
+        fmt = format or (Path(path).suffix.lstrip(".").lower() or "ply")
+        return self._download(f"/v1/jobs/{self.id}/mesh", Path(path), params={"format": fmt})
+
+    def download_bundle(self, path: str | Path) -> Path:
+        return self._download(f"/v1/jobs/{self.id}/bundle", Path(path))
+
+    def _download(self, url: str, path: Path, params: dict | None = None) -> Path:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.name}.part")
+        with self.client.http.stream("GET", url, params=params) as response:
+            if response.is_error:
+                response.read()
+                raise _error(response)
+            with open(tmp, "wb") as fh:
+                for chunk in response.iter_bytes(1 << 20):
+                    fh.write(chunk)
+        tmp.replace(path)
+        return path
+
+
+class _Bar:
+    """One line per stage: ``training [#########-----]  62%  eta 120 s``."""
+
+    def __init__(self, out: Any):
+        self.out, self.stage = out, None
+
+    def show(self, job: dict) -> None:
+        stage = job.get("stage") or job["status"]
+        if self.stage is not None and stage != self.stage:
+            self.out.write("\n")
+        self.stage = stage
+        frac = float(job.get("stage_progress") or 0)
+        filled = round(frac * 24)
+        eta = f"  eta {job['eta_s']:.0f} s" if job.get("eta_s") else ""
+        total = f"  (job {float(job.get('progress') or 0):.0%})"
+        self.out.write(f"\r  {stage:<9} [{'#' * filled}{'-' * (24 - filled)}] {frac:4.0%}{eta}{total}   ")
+        self.out.flush()
+
+    def close(self) -> None:
+        self.out.write("\n")
+        self.out.flush()

@@ -1,0 +1,81 @@
+"""The FastAPI application factory: ``create_app(settings)``."""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import threading
+import time
+from collections.abc import AsyncIterator
+
+from fastapi import FastAPI
+
+from service import __version__, errors, uploads
+from service.routes import jobs, system
+from service.settings import Settings
+from service.store import JobStore
+from service.worker import job_paths
+
+log = logging.getLogger("sparis.service")
+
+
+def make_executor(settings: Settings, store: JobStore):
+    if settings.executor == "celery":
+        from service.distributed import CeleryExecutor
+
+        return CeleryExecutor(settings, store)
+    from service.executor import EmbeddedExecutor
+
+    return EmbeddedExecutor(settings, store)
+
+
+def clean_expired(settings: Settings, store: JobStore, now: float | None = None) -> list[str]:
+    """Delete finished jobs past retention and uploads never committed past their time to live."""
+    now = time.time() if now is None else now
+    gone = store.expired(now - settings.retention_s, now - settings.upload_ttl_s)
+    for job_id in gone:
+        store.delete(job_id)
+        uploads.remove_tree(job_paths(settings.data_dir, job_id)["root"])
+    if gone:
+        log.info("retention removed %d jobs", len(gone))
+    return gone
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    settings = settings or Settings()
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    store = JobStore(settings.resolved_database_url())
+    store.migrate()
+    stop = threading.Event()
+
+    def janitor() -> None:
+        while not stop.wait(settings.janitor_every_s):
+            with contextlib.suppress(Exception):
+                clean_expired(settings, store)
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        executor = app.state.executor
+        executor.start()
+        thread = threading.Thread(target=janitor, name="sparis-janitor", daemon=True)
+        thread.start()
+        clean_expired(settings, store)
+        try:
+            yield
+        finally:
+            stop.set()
+            executor.stop()
+
+    app = FastAPI(
+        title="Sparis",
+        version=__version__,
+        summary="Sparse-view indoor surface reconstruction as a job service",
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    app.state.store = store
+    app.state.executor = make_executor(settings, store)
+    errors.install(app)
+    app.include_router(system.router)
+    app.include_router(jobs.router)
+    return app

@@ -1,0 +1,65 @@
+"""Errors as ``application/problem+json`` (RFC 9457) with a stable machine-readable ``code``."""
+
+from __future__ import annotations
+
+import logging
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+log = logging.getLogger("sparis.service")
+PROBLEM = "application/problem+json"
+
+
+class ApiError(Exception):
+    """An error a client caused or must handle; never a traceback in the response."""
+
+    def __init__(
+        self, status: int, code: str, message: str, *, field: str | None = None, file: str | None = None
+    ):
+        super().__init__(message)
+        self.status, self.code, self.message, self.field, self.file = status, code, message, field, file
+
+    def body(self) -> dict:
+        body = {"type": f"urn:sparis:error:{self.code}", "title": self.code, "status": self.status}
+        body.update(code=self.code, detail=self.message)
+        if self.field is not None:
+            body["field"] = self.field
+        if self.file is not None:
+            body["file"] = self.file
+        return body
+
+
+def not_found(what: str = "job") -> ApiError:
+    return ApiError(404, f"{what}_not_found", f"no such {what}")
+
+
+def _response(err: ApiError) -> JSONResponse:
+    return JSONResponse(err.body(), status_code=err.status, media_type=PROBLEM)
+
+
+def install(app: FastAPI) -> None:
+    """Map every error to problem+json: ours, FastAPI's validation, Starlette's routing, the unexpected."""
+
+    @app.exception_handler(ApiError)
+    async def _api(request: Request, err: ApiError) -> JSONResponse:
+        return _response(err)
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(request: Request, err: RequestValidationError) -> JSONResponse:
+        first = err.errors()[0] if err.errors() else {}
+        where = ".".join(str(p) for p in first.get("loc", ()))
+        return _response(ApiError(422, "invalid_request", first.get("msg", "invalid request"), field=where))
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(request: Request, err: StarletteHTTPException) -> JSONResponse:
+        codes = {404: "not_found", 405: "method_not_allowed", 401: "unauthorized"}
+        code = codes.get(err.status_code, "http_error")
+        return _response(ApiError(err.status_code, code, str(err.detail)))
+
+    @app.exception_handler(Exception)
+    async def _unexpected(request: Request, err: Exception) -> JSONResponse:
+        log.exception("unexpected error on %s %s", request.method, request.url.path)
+        return _response(ApiError(500, "internal_error", "internal error; the server log has the details"))

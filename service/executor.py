@@ -1,0 +1,154 @@
+"""The embedded executor: N slots, each job in its own spawned process (a crash or a cancel frees its
+memory and its GPU; CUDA never sees a fork). Everything it knows is in the job store, so a restarted
+server picks up where the old one died."""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import os
+import socket
+import threading
+import time
+from dataclasses import dataclass
+from multiprocessing.process import BaseProcess
+
+from service.settings import Settings
+from service.store import JobStore
+from service.worker import child_main
+
+log = logging.getLogger("sparis.executor")
+#: A job whose process dies without finishing it is retried until it has had this many attempts.
+MAX_ATTEMPTS = 3
+
+
+@dataclass
+class _Running:
+    process: BaseProcess
+    started: float
+    cancel_seen: float | None = None
+    overtime: bool = False
+    terminated: float | None = None
+
+
+class EmbeddedExecutor:
+    def __init__(self, settings: Settings, store: JobStore):
+        self.settings, self.store = settings, store
+        self.worker = f"embedded:{socket.gethostname()}:{os.getpid()}"
+        self._mp = multiprocessing.get_context("spawn")
+        self._running: dict[str, _Running] = {}
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    @property
+    def slots(self) -> int:
+        return self.settings.slots
+
+    def busy(self) -> int:
+        return len(self._running)
+
+    def start(self) -> None:
+        self.reconcile()
+        self._thread = threading.Thread(target=self._loop, name="sparis-executor", daemon=True)
+        self._thread.start()
+
+    def reconcile(self) -> None:
+        """Jobs left ``running`` by a server that died go back to the queue, in their original order."""
+        for job in self.store.running():
+            self.store.requeue(job["id"])
+            self.store.log(
+                job["id"], "server restarted: job queued again, resumes from its last finished stage"
+            )
+
+    def notify(self) -> None:
+        self._wake.set()
+
+    def stop(self, timeout: float = 10.0) -> None:
+        """Stop the loop; running jobs are terminated and queued again (they resume on the next start)."""
+        self._stop.set()
+        self._wake.set()
+        if self._thread is not None:
+            self._thread.join(timeout)
+        for job_id, run in list(self._running.items()):
+            run.process.terminate()
+            run.process.join(5)
+            if run.process.is_alive():
+                run.process.kill()
+                run.process.join(5)
+            self.store.requeue(job_id)
+            self.store.log(job_id, "server stopped: job queued again")
+        self._running.clear()
+
+    # --- the loop -----------------------------------------------------------------------------------
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                self._reap()
+                self._police()
+                self._fill()
+            except Exception:  # a busy database must not stop the executor
+                log.exception("executor loop")
+            self._wake.wait(0.25)
+            self._wake.clear()
+
+    def _fill(self) -> None:
+        while len(self._running) < self.slots and not self._stop.is_set():
+            job = self.store.claim(self.worker)
+            if job is None:
+                return
+            process = self._mp.Process(
+                target=child_main,
+                args=(self.settings.model_dump(mode="json"), job["id"]),
+                name=f"sparis-job-{job['id'][:8]}",
+                daemon=False,
+            )
+            process.start()
+            self._running[job["id"]] = _Running(process, time.monotonic())
+            self.store.log(job["id"], f"started on {self.worker} (pid {process.pid})")
+
+    def _reap(self) -> None:
+        for job_id, run in list(self._running.items()):
+            if run.process.is_alive():
+                continue
+            run.process.join()
+            del self._running[job_id]
+            job = self.store.get(job_id)
+            if job is None or job["status"] != "running":
+                continue  # the process finished its job (or it was deleted)
+            if run.overtime:
+                message = f"the job ran past the limit of {self.settings.max_runtime_s:.0f} s"
+                self.store.finish(job_id, "failed", {"code": "runtime_exceeded", "message": message})
+            elif job["cancel_requested"]:
+                self.store.finish(job_id, "canceled")
+                self.store.log(job_id, "job canceled (process terminated)")
+            elif job["attempts"] < MAX_ATTEMPTS:
+                self.store.requeue(job_id)
+                self.store.log(job_id, f"job process died (exit code {run.process.exitcode}); queued again")
+            else:
+                message = (
+                    f"the job process died {job['attempts']} times (last exit code {run.process.exitcode})"
+                )
+                self.store.finish(job_id, "failed", {"code": "worker_crashed", "message": message})
+
+    def _police(self) -> None:
+        """Terminate what was canceled and did not stop by itself, or ran past the runtime limit."""
+        now = time.monotonic()
+        for job_id, run in self._running.items():
+            job = self.store.get(job_id)
+            if job is None:
+                run.cancel_seen = run.cancel_seen or now
+            elif not run.overtime and now - run.started > self.settings.max_runtime_s:
+                run.overtime = True  # no cooperative stop: the job fails with runtime_exceeded
+                run.process.terminate()
+                run.terminated = now
+                continue
+            elif job["cancel_requested"] and run.cancel_seen is None:
+                run.cancel_seen = now
+            if run.terminated is not None:
+                if now - run.terminated > 5:
+                    run.process.kill()
+            elif run.cancel_seen is not None and now - run.cancel_seen >= self.settings.cancel_grace_s:
+                run.process.terminate()
+                run.terminated = now

@@ -1,0 +1,56 @@
+"""``/v1/health``, ``/v1/info``, ``/v1/options``."""
+
+from __future__ import annotations
+
+import os
+import shutil
+
+from fastapi import APIRouter, Request
+
+from service import __version__
+from service.schemas import Health, Info, OptionInfo, OptionList
+from service.store import STAGES
+
+router = APIRouter(prefix="/v1", tags=["system"])
+
+
+@router.get("/health", response_model=Health)
+def health(request: Request) -> Health:
+    request.app.state.store.count("running")  # the job store answers
+    return Health(status="ok")
+
+
+@router.get("/info", response_model=Info)
+def info(request: Request) -> Info:
+    settings, store = request.app.state.settings, request.app.state.store
+    limits = {
+        "max_upload_bytes": settings.max_upload_bytes,
+        "max_images": settings.max_images,
+        "max_pixels": settings.max_pixels,
+        "max_queued": settings.max_queued,
+        "max_runtime_s": settings.max_runtime_s,
+    }
+    # what the workers will see, without importing torch here
+    device = {
+        "default": "auto",
+        "nvidia_smi": shutil.which("nvidia-smi") is not None,
+        "cuda_visible_devices": os.environ.get("CUDA_VISIBLE_DEVICES"),
+    }
+    return Info(
+        version=__version__,
+        executor=settings.executor,
+        slots=settings.slots,
+        running=store.count("running"),
+        queued=store.count("queued"),
+        limits=limits,
+        device=device,
+        auth=settings.auth_enabled,
+    )
+
+
+@router.get("/options", response_model=OptionList)
+def options() -> OptionList:
+    """Every job option with its type, default and help: the pipeline's own definition."""
+    from sparis.pipeline.options import describe
+
+    return OptionList(options=[OptionInfo(**row) for row in describe()], stages=list(STAGES))

@@ -1,0 +1,117 @@
+"""Response and request bodies of the API (the OpenAPI schema is generated from them)."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+Status = Literal["uploading", "queued", "running", "succeeded", "failed", "canceled"]
+
+
+class JobError(BaseModel):
+    code: str = Field(description="stable machine-readable code")
+    message: str
+    field: str | None = None
+    file: str | None = Field(None, description="path inside the dataset")
+
+
+class Job(BaseModel):
+    id: str
+    status: Status
+    stage: str | None = Field(None, description="the stage running or last run")
+    stage_progress: float = Field(description="0..1 within the stage")
+    progress: float = Field(description="0..1 over the whole job; never goes down")
+    eta_s: float | None = Field(None, description="estimated seconds left")
+    created: float = Field(description="unix time")
+    updated: float
+    started: float | None = None
+    finished: float | None = None
+    attempts: int = Field(description="times a process started this job (resumes count)")
+    cancel_requested: bool
+    options: dict[str, Any]
+    input: dict[str, Any] | None = Field(None, description="summary of the validated input")
+    timings: dict[str, float] = Field(description="seconds per finished stage")
+    error: JobError | None = None
+
+
+class JobList(BaseModel):
+    jobs: list[Job]
+    total: int
+    limit: int
+    offset: int
+
+
+class FileInfo(BaseModel):
+    name: str
+    size: int
+    sha256: str
+
+
+class FileList(BaseModel):
+    files: list[FileInfo]
+    bytes: int
+
+
+class LogLine(BaseModel):
+    id: int
+    time: float
+    line: str
+
+
+class LogList(BaseModel):
+    lines: list[LogLine]
+    next: int = Field(description="pass as since= to get only newer lines")
+
+
+class OptionInfo(BaseModel):
+    name: str
+    type: Literal["string", "integer", "boolean"]
+    nullable: bool
+    default: Any
+    choices: list[str] | None = None
+    minimum: int | None = None
+    help: str
+
+
+class OptionList(BaseModel):
+    options: list[OptionInfo]
+    stages: list[str]
+
+
+class Health(BaseModel):
+    status: Literal["ok"]
+
+
+class Info(BaseModel):
+    version: str
+    executor: str
+    slots: int
+    running: int
+    queued: int
+    limits: dict[str, float | int]
+    device: dict[str, Any]
+    auth: bool
+
+
+class RestartRequest(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    from_stage: str | None = Field(None, description="redo this stage and the later ones (default: resume)")
+
+
+class CreateRequest(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    options: dict[str, Any] = Field(default_factory=dict)
+
+
+def job_view(job: dict) -> Job:
+    error = None
+    if job.get("error_code"):
+        error = JobError(
+            code=job["error_code"],
+            message=job["error_message"] or "",
+            field=job["error_field"],
+            file=job["error_file"],
+        )
+    fields = {k: job[k] for k in Job.model_fields if k in job and k != "error"}
+    return Job(**fields, error=error)

@@ -1,0 +1,55 @@
+"""Service settings: ``sparis serve`` flags, ``SPARIS_*`` environment variables or a ``.env`` file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+GIB = 1 << 30
+
+
+class Settings(BaseSettings):
+    """Every setting of the service; each one is also ``SPARIS_<NAME>`` in the environment."""
+
+    model_config = SettingsConfigDict(env_prefix="SPARIS_", env_file=".env", extra="ignore")
+
+    data_dir: Path = Field(Path("sparis-data"), description="jobs database, uploads and bundles")
+    host: str = Field("127.0.0.1", description="address to listen on")
+    port: int = Field(8000, description="port to listen on")
+    slots: int = Field(1, ge=1, description="jobs that run at once (embedded executor)")
+    executor: Literal["embedded", "celery"] = Field("embedded", description="where jobs run")
+    database_url: str | None = Field(None, description="job store; default sqlite:///DATA_DIR/jobs.db")
+    runner: str = Field(
+        "service.runners:PipelineRunner", description="module:Class that runs a job (tests inject a fake)"
+    )
+    runner_args: dict = Field(default_factory=dict, description="keyword arguments of the runner")
+    job_threads: int | None = Field(None, ge=1, description="torch threads per job (default: torch's)")
+
+    max_upload_bytes: int = Field(4 * GIB, description="largest total upload of one job")
+    max_images: int = Field(1000, ge=1, description="most views in one job")
+    max_pixels: int = Field(50_000_000, ge=1, description="most pixels in one image")
+    max_queued: int = Field(100, ge=1, description="most jobs waiting; beyond it submissions get 429")
+    max_runtime_s: float = Field(24 * 3600, gt=0, description="a running job is stopped after this")
+    min_free_bytes: int = Field(1 * GIB, ge=0, description="uploads are refused (507) below this free disk")
+    retention_s: float = Field(7 * 24 * 3600, gt=0, description="finished jobs are deleted after this")
+    upload_ttl_s: float = Field(24 * 3600, gt=0, description="uploads never committed are deleted after this")
+    cancel_grace_s: float = Field(10.0, ge=0, description="wait for a cooperative cancel before terminating")
+    janitor_every_s: float = Field(600.0, gt=0, description="how often retention runs")
+
+    token_hashes: list[str] = Field(
+        default_factory=list, description="sha256 hex of accepted bearer tokens (empty: no auth)"
+    )
+    admin_token_hashes: list[str] = Field(default_factory=list, description="sha256 hex of admin tokens")
+
+    broker_url: str = Field("redis://127.0.0.1:6379/0", description="Celery broker (executor celery)")
+    celery_queue: str = Field("cpu", description="queue the API sends jobs to (executor celery)")
+
+    @property
+    def auth_enabled(self) -> bool:
+        return bool(self.token_hashes or self.admin_token_hashes)
+
+    def resolved_database_url(self) -> str:
+        return self.database_url or f"sqlite:///{(self.data_dir / 'jobs.db').resolve()}"

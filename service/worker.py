@@ -1,0 +1,165 @@
+"""What runs one job, in a process of its own: the embedded executor's spawned child or a Celery
+worker's. Reads the job from the store, runs the configured runner, writes status, progress and logs
+back. Torch is imported here (by the runner), never in the API process."""
+
+from __future__ import annotations
+
+import contextlib
+import fcntl
+import importlib
+import logging
+import os
+import threading
+import time
+import traceback
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any, Protocol
+
+from service.settings import Settings
+from service.store import JobStore
+
+log = logging.getLogger("sparis.worker")
+#: Seconds between heartbeats (which also pick up a cancel request).
+HEARTBEAT_S = 2.0
+#: Least seconds between two progress writes of one stage.
+PROGRESS_EVERY_S = 0.5
+
+
+class JobFailed(Exception):
+    """The job cannot succeed (bad input, unavailable matcher...): a stable code and a message."""
+
+    def __init__(self, code: str, message: str, field: str | None = None, file: str | None = None):
+        super().__init__(message)
+        self.error = {"code": code, "message": message, "field": field, "file": file}
+
+
+class JobCanceled(Exception):
+    """The job stopped because its cancel was requested."""
+
+
+def job_paths(data_dir: Path, job_id: str) -> dict[str, Path]:
+    root = Path(data_dir) / "jobs" / job_id
+    return {"root": root, "input": root / "input", "upload": root / "upload", "output": root / "output"}
+
+
+class JobContext:
+    """What a runner sees of its job: paths, options, and the calls that report back."""
+
+    def __init__(self, store: JobStore, job: dict, data_dir: Path):
+        self.store, self.job_id = store, job["id"]
+        self.options: dict[str, Any] = job["options"]
+        self.from_stage: str | None = job["from_stage"]
+        paths = job_paths(data_dir, self.job_id)
+        self.input_dir, self.output_dir = paths["input"], paths["output"]
+        gt = sorted(paths["root"].glob("gt_mesh.*"))
+        self.gt_mesh: Path | None = gt[0] if gt else None
+        self._cancel = bool(job["cancel_requested"])
+        self._last: dict[str, float] = {}
+        self._stop = threading.Event()
+        self._beat = threading.Thread(target=self._heartbeat, daemon=True)
+        self._beat.start()
+
+    def _heartbeat(self) -> None:
+        while not self._stop.wait(HEARTBEAT_S):
+            with contextlib.suppress(Exception):  # a busy database must not kill the job
+                row = self.store.beat(self.job_id)
+                self._cancel = bool(row and row["cancel_requested"])
+
+    def close(self) -> None:
+        self._stop.set()
+
+    def cancelled(self) -> bool:
+        return self._cancel
+
+    def check(self) -> None:
+        if self._cancel:
+            raise JobCanceled("canceled")
+
+    def log(self, line: str) -> None:
+        self.store.log(self.job_id, line)
+
+    def started(self, stage: str) -> None:
+        self.log(f"stage {stage} started")
+        self.progress(stage, 0.0, force=True)
+
+    def progress(self, stage: str, fraction: float, eta_s: float | None = None, force: bool = False) -> None:
+        now = time.monotonic()
+        if not force and now - self._last.get(stage, 0.0) < PROGRESS_EVERY_S and fraction < 1:
+            return
+        self._last[stage] = now
+        row = self.store.progress(self.job_id, stage, fraction, eta_s)
+        self._cancel = bool(row and row["cancel_requested"])
+
+    def done(self, stage: str, seconds: float) -> None:
+        self.store.stage_done(self.job_id, stage, seconds)
+        self.log(f"stage {stage} finished in {seconds:.1f} s")
+
+
+class Runner(Protocol):
+    def run(self, ctx: JobContext) -> None: ...
+
+
+def load_runner(spec: str, kwargs: dict) -> Runner:
+    module, _, name = spec.partition(":")
+    return getattr(importlib.import_module(module), name)(**kwargs)
+
+
+@contextlib.contextmanager
+def job_lock(root: Path) -> Iterator[None]:
+    """One process per job: a restarted server's new process waits for an orphan of the old one to die."""
+    root.mkdir(parents=True, exist_ok=True)
+    with open(root / ".lock", "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        yield
+
+
+def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
+    """Run a claimed (``running``) job to its end; returns the final status (None: not ours to run)."""
+    job = store.get(job_id)
+    if job is None or job["status"] != "running":
+        return None
+    ctx = JobContext(store, job, settings.data_dir)
+    status, error = "failed", None
+    try:
+        if job["attempts"] > 1:
+            ctx.log(f"attempt {job['attempts']}: resuming from the last finished stage")
+        load_runner(settings.runner, settings.runner_args).run(ctx)
+        status = "succeeded"
+    except JobCanceled:
+        status = "canceled"
+    except JobFailed as err:
+        error = err.error
+        ctx.log(f"failed: {err.error['code']}: {err.error['message']}")
+    except Exception as err:
+        log.error("job %s failed:\n%s", job_id, traceback.format_exc())
+        error = {"code": "internal_error", "message": f"{type(err).__name__}: {err}"}
+        ctx.log(f"failed: internal error: {type(err).__name__}: {err}")
+    finally:
+        ctx.close()
+    store.finish(job_id, status, error)
+    ctx.log(f"job {status}")
+    return status
+
+
+def _watch_parent() -> None:
+    """Exit when the process that spawned us dies (kill -9 of the server): the restarted server resumes."""
+    parent = os.getppid()
+
+    def watch() -> None:
+        while True:
+            time.sleep(0.5)
+            if os.getppid() != parent:
+                os._exit(3)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def child_main(settings_data: dict, job_id: str) -> None:
+    """Entry point of the embedded executor's spawned process."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    _watch_parent()
+    settings = Settings(**settings_data)
+    store = JobStore(settings.resolved_database_url())
+    with job_lock(job_paths(settings.data_dir, job_id)["root"]):
+        execute(store, settings, job_id)

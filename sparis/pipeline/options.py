@@ -1,0 +1,133 @@
+"""The options a user chooses for a job: one definition for the CLI, the pipeline and the job service.
+
+Torch-free on purpose: the service's API process validates options and lists them (``GET /v1/options``)
+without importing the method.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
+#: Method profiles (:data:`sparis.engine.config.PROFILES`; a test keeps the two lists equal).
+PROFILE_NAMES = ("smoke", "fast", "paper")
+#: Loss ablations (:data:`sparis.engine.config.ABLATIONS`; a test keeps the two lists equal).
+ABLATION_NAMES = ("no_priors", "normals", "depth", "reprojection", "all", "no_epipolar_weight")
+SAMPLING_NAMES = ("all", "uniform", "coverage")
+MATCHER_NAMES = ("xfeat", "sift", "onnx")
+
+
+def _opt(default: Any, help: str, choices: tuple[str, ...] | None = None, minimum: int | None = None):
+    return field(default=default, metadata={"help": help, "choices": choices, "minimum": minimum})
+
+
+@dataclass(frozen=True)
+class JobOptions:
+    """What a user chooses for a reconstruction (the CLI flags, the job service's ``options``)."""
+
+    profile: str = _opt(
+        "fast", "method profile: smoke (seconds), fast (CPU default), paper (GPU)", PROFILE_NAMES
+    )
+    views: int | None = _opt(None, "number of views to use (default: all)", minimum=1)
+    sampling: str | None = _opt(
+        None, "view sampling (default: coverage when views is set, else all)", SAMPLING_NAMES
+    )
+    matcher: str = _opt("xfeat", "matcher backend: xfeat (default), sift, onnx (user model)", MATCHER_NAMES)
+    onnx_model: str | None = _opt(None, "path of the dense matcher model for matcher onnx (on the server)")
+    iterations: int | None = _opt(None, "override the profile's training iterations", minimum=1)
+    ablation: str | None = _opt(None, "a loss ablation of the paper's Table 3", ABLATION_NAMES)
+    angular_filter: bool = _opt(True, "false: choose source views by most matches (ablation)")
+    device: str = _opt("auto", "torch device: auto (cuda if available), cpu, cuda, cuda:N")
+
+
+class OptionError(ValueError):
+    """An option a user gave is unknown or has a wrong value; ``field`` names it."""
+
+    def __init__(self, code: str, field: str, message: str):
+        super().__init__(f"{field}: {message}")
+        self.code, self.field, self.message = code, field, message
+
+
+def _type_name(annotation: str) -> str:
+    base = annotation.replace(" | None", "")
+    return {"str": "string", "int": "integer", "bool": "boolean"}[base]
+
+
+def describe() -> list[dict[str, Any]]:
+    """Every option: name, type, default, nullable, choices, minimum, help."""
+    rows = []
+    for f in dataclasses.fields(JobOptions):
+        annotation = str(f.type)
+        rows.append(
+            {
+                "name": f.name,
+                "type": _type_name(annotation),
+                "nullable": "None" in annotation,
+                "default": f.default,
+                "choices": list(f.metadata["choices"]) if f.metadata["choices"] else None,
+                "minimum": f.metadata["minimum"],
+                "help": f.metadata["help"],
+            }
+        )
+    return rows
+
+
+def parse_options(values: dict[str, Any]) -> JobOptions:
+    """Check user-given options (JSON-like) and build :class:`JobOptions`; raises :class:`OptionError`."""
+    if not isinstance(values, dict):
+        raise OptionError("invalid_options", "options", "must be a JSON object")
+    known = {row["name"]: row for row in describe()}
+    for name, value in values.items():
+        row = known.get(name)
+        if row is None:
+            raise OptionError("unknown_option", name, f"unknown option (options are {', '.join(known)})")
+        if value is None:
+            if not row["nullable"]:
+                raise OptionError("invalid_option", name, "may not be null")
+            continue
+        kind = row["type"]
+        ok = {
+            "string": isinstance(value, str),
+            "integer": isinstance(value, int) and not isinstance(value, bool),
+            "boolean": isinstance(value, bool),
+        }[kind]
+        if not ok:
+            raise OptionError("invalid_option", name, f"must be a {kind}, got {value!r}")
+        if row["choices"] and value not in row["choices"]:
+            raise OptionError("invalid_option", name, f"must be one of {row['choices']}, got {value!r}")
+        if row["minimum"] is not None and value < row["minimum"]:
+            raise OptionError("invalid_option", name, f"must be >= {row['minimum']}, got {value}")
+    options = JobOptions(**values)
+    if options.matcher == "onnx" and not options.onnx_model:
+        raise OptionError("invalid_option", "onnx_model", "matcher onnx needs onnx_model")
+    return options
+
+
+def parse_pairs(pairs: list[str]) -> dict[str, Any]:
+    """``key=value`` strings (command lines) as typed option values, by each option's declared type."""
+    known = {row["name"]: row for row in describe()}
+    values: dict[str, Any] = {}
+    for pair in pairs:
+        name, sep, text = pair.partition("=")
+        name = name.strip().replace("-", "_")
+        if not sep:
+            raise OptionError("invalid_option", pair, "expected key=value")
+        row = known.get(name)
+        if row is None:
+            values[name] = text  # parse_options names it as unknown
+            continue
+        if text.lower() in ("none", "null") and row["nullable"]:
+            values[name] = None
+        elif row["type"] == "integer":
+            try:
+                values[name] = int(text)
+            except ValueError:
+                raise OptionError("invalid_option", name, f"must be an integer, got {text!r}") from None
+        elif row["type"] == "boolean":
+            if text.lower() not in ("true", "false", "1", "0", "yes", "no"):
+                raise OptionError("invalid_option", name, f"must be true or false, got {text!r}")
+            values[name] = text.lower() in ("true", "1", "yes")
+        else:
+            values[name] = text
+    return values
