@@ -20,8 +20,12 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import torch
+
+if TYPE_CHECKING:  # torch-free at import: the service's API process reads these conventions
+    import torch
 
 #: Camera axes: OpenCV (+x right, +y down, +z forward).
 CAMERA_AXES = "opencv"

@@ -8,7 +8,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import cv2
 import numpy as np
 from PIL import Image as PILImage
 
@@ -20,6 +19,8 @@ FILENAME = "cameras.npz"
 
 def decompose_projection(P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(3, 4)`` projection -> ``K (3, 3)`` and camera-to-world ``(4, 4)`` (OpenCV axes)."""
+    import cv2  # here, not at import: the service's API process validates datasets without OpenCV
+
     K, R, centre, *_ = cv2.decomposeProjectionMatrix(np.asarray(P, dtype=np.float64))
     K = K / K[2, 2]
     c2w = np.eye(4)

@@ -1,0 +1,132 @@
+"""The committed OpenAPI document, the torch-free API process, the store's invariants, the options."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from service.openapi import render
+from service.store import STAGES, JobStore
+from sparis.data.bundle import STAGES as BUNDLE_STAGES
+from sparis.engine.config import ABLATIONS, PROFILES
+from sparis.pipeline.options import (
+    ABLATION_NAMES,
+    PROFILE_NAMES,
+    JobOptions,
+    OptionError,
+    describe,
+    parse_options,
+    parse_pairs,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_openapi_json_is_current():
+    committed = (ROOT / "openapi.json").read_text()
+    assert committed == render(), "openapi.json is stale: run `python -m service.openapi`"
+
+
+def test_api_process_never_imports_torch(tiny_dataset, tmp_path):
+    """Create the app, submit and validate the tiny scene, list options: no torch in that process."""
+    script = textwrap.dedent(
+        f"""
+        import sys, time
+        from pathlib import Path
+        from fastapi.testclient import TestClient
+        from service.app import create_app
+        from service.settings import Settings
+
+        if __name__ == "__main__":
+            root = Path({str(tiny_dataset.root)!r})
+            files = [("files", (p.relative_to(root).as_posix(), p.read_bytes(), "x"))
+                     for p in sorted(root.rglob("*")) if p.is_file()]
+            settings = Settings(data_dir=Path({str(tmp_path)!r}), runner="service.runners:FakeRunner",
+                                runner_args={{"delay": 0.01, "steps": 1}})
+            with TestClient(create_app(settings)) as client:
+                job = client.post("/v1/jobs", files=files).json()
+                assert job["input"]["views"] == 4, job
+                client.get("/v1/options").raise_for_status()
+                while client.get(f"/v1/jobs/{{job['id']}}").json()["status"] != "succeeded":
+                    time.sleep(0.05)
+                client.get(f"/v1/jobs/{{job['id']}}/mesh").raise_for_status()
+            heavy = [m for m in ("torch", "kornia", "cv2", "onnxruntime") if m in sys.modules]
+            print("heavy:", heavy)
+            assert not heavy, heavy
+        """
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=120, cwd=ROOT
+    )
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert "heavy: []" in out.stdout
+
+
+def test_client_package_imports_without_the_server_or_torch():
+    code = (
+        "import sys, sparis_client; "
+        "print(sorted(m for m in ('torch', 'sparis', 'service', 'fastapi') if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.stdout.strip() == "[]", out.stderr
+    text = (ROOT / "clients" / "pyproject.toml").read_text()
+    assert 'dependencies = ["httpx>=0.27"]' in text
+
+
+def test_service_stages_are_the_bundle_stages():
+    assert STAGES == BUNDLE_STAGES
+
+
+def test_option_names_match_the_engine():
+    assert set(PROFILE_NAMES) == set(PROFILES)
+    assert set(ABLATION_NAMES) == set(ABLATIONS)
+    assert [row["name"] for row in describe()] == list(JobOptions.__dataclass_fields__)
+
+
+@pytest.mark.parametrize(
+    ("values", "code", "field"),
+    [
+        ({"nope": 1}, "unknown_option", "nope"),
+        ({"views": 0}, "invalid_option", "views"),
+        ({"views": True}, "invalid_option", "views"),
+        ({"profile": None}, "invalid_option", "profile"),
+        ({"angular_filter": "yes"}, "invalid_option", "angular_filter"),
+        ({"matcher": "onnx"}, "invalid_option", "onnx_model"),
+        ([], "invalid_options", "options"),
+    ],
+)
+def test_parse_options_refuses(values, code, field):
+    with pytest.raises(OptionError) as err:
+        parse_options(values)
+    assert (err.value.code, err.value.field) == (code, field)
+
+
+def test_parse_options_and_pairs():
+    assert parse_options({"views": 10, "profile": "smoke"}) == JobOptions(views=10, profile="smoke")
+    pairs = parse_pairs(["views=10", "angular-filter=false", "sampling=none", "profile=fast"])
+    assert pairs == {"views": 10, "angular_filter": False, "sampling": None, "profile": "fast"}
+    with pytest.raises(OptionError):
+        parse_pairs(["views=ten"])
+
+
+def test_store_progress_never_goes_down_and_a_job_is_claimed_once(tmp_path):
+    store = JobStore(f"sqlite:///{tmp_path / 'jobs.db'}")
+    assert store.migrate() == store.migrate()  # idempotent
+    job = store.create({}, owner=None)
+    assert store.queue(job["id"], {"views": 1})
+    assert not store.queue(job["id"])  # already queued
+    assert store.claim("a")["status"] == "running"
+    assert store.claim("b") is None
+    store.progress(job["id"], "training", 0.5)
+    high = store.get(job["id"])["progress"]
+    store.progress(job["id"], "matches", 0.1)  # a resumed run reports an earlier stage
+    assert store.get(job["id"])["progress"] == high
+    assert high == pytest.approx(0.11 + 0.8 * 0.5)
+    store.finish(job["id"], "succeeded")
+    assert store.get(job["id"])["progress"] == 1.0
+    store.finish(job["id"], "failed")  # a finished job stays finished
+    assert store.get(job["id"])["status"] == "succeeded"

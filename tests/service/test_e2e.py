@@ -1,0 +1,170 @@
+"""End to end: a real ``sparis serve`` process on a free port, the real client, the tiny toy scene."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from sparis_client import Client
+from sparis_client.cli import main as client_main
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Server:
+    def __init__(self, data: Path, **env: str):
+        self.data, self.port = data, _free_port()
+        self.env = {**os.environ, "SPARIS_JOB_THREADS": "2", **env}
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.proc: subprocess.Popen | None = None
+
+    def start(self) -> Server:
+        cmd = [
+            sys.executable,
+            "-m",
+            "sparis.cli",
+            "serve",
+            "--port",
+            str(self.port),
+            "--data",
+            str(self.data),
+        ]
+        self.log = open(self.data.parent / f"server-{self.port}.log", "ab")
+        self.proc = subprocess.Popen(cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT)
+        deadline = time.monotonic() + 60
+        with Client(self.url, retries=0) as client:
+            while True:
+                try:
+                    client.health()
+                    return self
+                except Exception:
+                    assert self.proc.poll() is None, "server exited at start"
+                    assert time.monotonic() < deadline, "server did not start"
+                    time.sleep(0.2)
+
+    def kill(self) -> None:
+        assert self.proc is not None
+        self.proc.send_signal(signal.SIGKILL)
+        self.proc.wait(10)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+        self.log.close()
+
+
+@pytest.fixture
+def server_factory(tmp_path):
+    servers: list[Server] = []
+
+    def make(**env: str) -> Server:
+        server = Server(tmp_path / "data", **env).start()
+        servers.append(server)
+        return server
+
+    yield make
+    for server in servers:
+        server.stop()
+
+
+def test_real_pipeline_through_the_client(server_factory, tiny_dataset, tiny_scene, tmp_path):
+    server = server_factory()
+    with Client(server.url) as client:
+        job = client.submit(tiny_dataset.root, options={"profile": "smoke"})
+        stages = []
+        for event, data in job.events():
+            if event == "job" and data["stage"] and data["stage"] not in stages:
+                stages.append(data["stage"])
+        order = ["input", "sampling", "matches", "priors", "training", "mesh", "metrics"]
+        assert "training" in stages and stages[-1] == "metrics"  # events sample every 0.5 s
+        assert stages == sorted(stages, key=order.index)
+        job.wait()
+        mesh_path = job.download_mesh(tmp_path / "mesh.ply")
+        metrics = job.metrics()
+        bundle = job.download_bundle(tmp_path / "scene.zip")
+    mesh = trimesh.load(mesh_path, process=False)
+    assert len(mesh.faces) > 0
+    gt = trimesh.load(Path(tiny_dataset.root) / "gt_mesh.ply", process=False)
+    _, dist, _ = trimesh.proximity.closest_point(gt, np.asarray(mesh.vertices))
+    # The smoke profile (150 iterations on four 32x32 views) only roughs the room in: "near" is within
+    # a tenth of the room's size, and inside the room's box.
+    extent = float(np.max(gt.bounds[1] - gt.bounds[0]))
+    assert np.median(dist) < 0.1 * extent, np.median(dist)
+    assert (mesh.bounds[0] >= gt.bounds[0] - 0.05 * extent).all()
+    assert (mesh.bounds[1] <= gt.bounds[1] + 0.05 * extent).all()
+    assert {"fscore", "precision", "recall", "accuracy", "completeness"} <= set(metrics)
+    assert metrics["mesh"]["faces"] == len(mesh.faces)
+    assert bundle.stat().st_size > 0
+
+
+def test_kill_9_mid_training_then_restart_completes_the_job(server_factory, tiny_dataset):
+    server = server_factory()
+    with Client(server.url) as client:
+        job = client.submit(tiny_dataset.root, options={"profile": "smoke"})
+        files = job.files()
+        deadline = time.monotonic() + 180
+        while not (job.data["stage"] == "training" and job.data["stage_progress"] >= 0.4):
+            assert time.monotonic() < deadline and job.status in ("queued", "running"), job.data
+            time.sleep(0.2)
+            job.refresh()
+    server.kill()  # no shutdown: the job process notices its parent is gone and exits
+    server = server_factory()
+    with Client(server.url) as client:
+        job = client.job(job.id)
+        done = job.wait(timeout_s=240)
+        assert done["attempts"] == 2 and job.files() == files
+        lines = job.logs()
+    assert lines.count("stage input started") == 1 and lines.count("stage training started") == 2
+    restart = next(i for i, line in enumerate(lines) if line.startswith("server restarted"))
+    resumed = [int(m.group(1)) for line in lines[restart:] if (m := re.match(r"training (\d+)/", line))]
+    assert resumed and resumed[0] > 50, resumed  # continued from the checkpoint at iteration 50
+
+
+def test_client_command_line_with_the_fake_runner(server_factory, tiny_dataset, tmp_path, capsys):
+    server = server_factory(SPARIS_RUNNER="service.runners:FakeRunner", SPARIS_RUNNER_ARGS='{"delay": 0.01}')
+    out = tmp_path / "mesh.obj"
+    code = client_main(
+        [
+            "--url",
+            server.url,
+            "submit",
+            str(tiny_dataset.root),
+            "--option",
+            "profile=smoke",
+            "--option",
+            "views=3",
+            "--wait",
+            "--quiet",
+            "--mesh",
+            str(out),
+        ]
+    )
+    assert code == 0
+    printed = capsys.readouterr().out.splitlines()
+    job_id = printed[0]
+    assert json.loads("\n".join(printed[1:]))["fscore"] == 0.5
+    assert out.read_text().startswith("v ")
+    with Client(server.url) as client:
+        assert client.job(job_id).data["options"] == {"profile": "smoke", "views": 3}
+    code = client_main(["--url", server.url, "submit", str(tiny_dataset.root), "--option", "profil=smoke"])
+    err = capsys.readouterr().err
+    assert code == 2 and "unknown_option" in err and "options.profil" in err
