@@ -1,40 +1,76 @@
-"""``make demo``: the main job end to end on the embedded default, without the service (which lands
-with its issue): the default toy room (20 views at 624 x 468, seed 7) -> ``sparis reconstruct`` with the
-``fast`` profile -> mesh and metrics against the room's exact ground truth.
+"""``make demo``: the main job end to end on the embedded default. The default toy room (20 views at
+624 x 468, seed 7) -> ``sparis serve`` (embedded executor, no external services) -> the Python client
+submits it -> progress per stage -> mesh and metrics printed -> the server is stopped.
 
-Writes ``out/demo/room`` (the dataset) and ``out/demo/result`` (scene.zarr, mesh.ply, metrics.json);
-about 15 minutes on 2 CPU cores. A second run resumes or reuses what the first finished.
+The ``fast`` profile with 600 iterations keeps the whole demo under 10 minutes on 2 CPU cores (the
+profile's own 1000 iterations take about 12 minutes of training alone). Writes ``out/demo/room`` (the
+dataset), ``out/demo/server`` (the service's data folder) and ``out/demo/mesh.ply``.
 """
 
 from __future__ import annotations
 
 import json
+import os
+import signal
+import socket
+import subprocess
 import sys
+import time
 from pathlib import Path
 
-from sparis.data.toy.export import write_toy_dataset
-from sparis.data.toy.scene import make_room
-from sparis.pipeline.run import JobOptions, reconstruct
+from sparis_client import Client
+
+OPTIONS = {"profile": "fast", "iterations": 600}
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _wait_healthy(client: Client, server: subprocess.Popen, timeout_s: float = 60) -> None:
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            client.health()
+            return
+        except Exception:
+            if server.poll() is not None or time.monotonic() > deadline:
+                raise SystemExit("sparis demo: the server did not start (see out/demo/server.log)") from None
+            time.sleep(0.3)
 
 
 def main(out: Path = Path("out/demo")) -> int:
-    print("sparis demo: toy room -> reconstruct (fast profile) -> mesh and metrics", file=sys.stderr)
+    start = time.perf_counter()
     room = out / "room"
     if not (room / "sparis.json").exists():
+        from sparis.data.toy.export import write_toy_dataset
+        from sparis.data.toy.scene import make_room
+
+        print("sparis demo: writing the toy room (seed 7, 20 views)", file=sys.stderr)
         write_toy_dataset(make_room(seed=7, views=20), room)
-
-    def report(stage: str, seconds: float, info: dict) -> None:
-        print(f"  {stage:<9} {seconds:7.1f} s", file=sys.stderr, flush=True)
-
-    def progress(p) -> None:
-        if p.stage == "training" and p.iteration % 100 == 0:
-            print(f"  training  {p.iteration}/{p.total}, eta {p.eta_s:.0f} s", file=sys.stderr, flush=True)
-
-    metrics = reconstruct(room, out / "result", JobOptions(profile="fast"), report=report, progress=progress)
+    port = _free_port()
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, "-m", "sparis.cli", "serve", "--port", str(port), "--data", str(out / "server")]
+    with open(out / "server.log", "ab") as log:
+        server = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ))
+    try:
+        with Client(f"http://127.0.0.1:{port}", retries=2) as client:
+            _wait_healthy(client, server)
+            print(f"sparis demo: server on port {port}; submitting {room} with {OPTIONS}", file=sys.stderr)
+            job = client.submit(room, options=OPTIONS)
+            print(f"sparis demo: job {job.id}", file=sys.stderr)
+            job.wait(progress=True)
+            mesh = job.download_mesh(out / "mesh.ply")
+            metrics = job.metrics()
+    finally:
+        server.send_signal(signal.SIGTERM)
+        server.wait(60)
     keys = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1", "seconds")
-    print(
-        json.dumps({"mesh": str(out / "result" / "mesh.ply"), **{k: metrics.get(k) for k in keys}}, indent=1)
-    )
+    summary = {"mesh": str(mesh), **{k: metrics.get(k) for k in keys}}
+    summary["wall_s"] = round(time.perf_counter() - start, 1)
+    print(json.dumps(summary, indent=1))
     return 0
 
 
