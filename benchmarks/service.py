@@ -58,7 +58,7 @@ async def _hammer(url: str, path: str, clients: int, requests: int) -> tuple[lis
 
 def _pct(values: list[float], q: float) -> float:
     ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
 def _upload(client: Client, blob_path: Path, size: int) -> float:

@@ -44,8 +44,11 @@ class Settings(BaseSettings):
     )
     admin_token_hashes: list[str] = Field(default_factory=list, description="sha256 hex of admin tokens")
 
-    broker_url: str = Field("redis://127.0.0.1:6379/0", description="Celery broker (executor celery)")
-    celery_queue: str = Field("cpu", description="queue the API sends jobs to (executor celery)")
+    broker_url: str = Field("redis://127.0.0.1:6379/0", description="Celery broker: redis:// or amqp://")
+    celery_queue: str = Field("cpu", description="queue of jobs on the CPU (executor celery)")
+    gpu_queue: str = Field("gpu", description="queue of jobs whose device option asks for CUDA")
+    broker_prefix: str = Field("", description="prefix of every Redis key the broker uses (sharing a Redis)")
+    lease_s: float = Field(60.0, gt=0, description="a running job with no heartbeat this long is re-queued")
 
     @property
     def auth_enabled(self) -> bool:

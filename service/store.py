@@ -76,6 +76,8 @@ MIGRATIONS: list[str] = [
     );
     CREATE INDEX logs_job ON logs (job_id, id);
     """,
+    # 2: when a queued job was last handed to the distributed queue (None: not yet, or queued again)
+    "ALTER TABLE jobs ADD COLUMN dispatched REAL",
 ]
 
 
@@ -112,9 +114,9 @@ class Database:
 
     def sql(self, text: str) -> str:
         if self.postgres:
-            text = text.replace("?", "%s").replace(
-                "INTEGER PRIMARY KEY AUTOINCREMENT", "BIGSERIAL PRIMARY KEY"
-            )
+            text = text.replace("?", "%s")
+            text = text.replace("INTEGER PRIMARY KEY AUTOINCREMENT", "BIGSERIAL PRIMARY KEY")
+            text = text.replace(" REAL", " DOUBLE PRECISION")  # PostgreSQL's REAL has 4 bytes: not a time
         return text
 
     @contextlib.contextmanager
@@ -253,7 +255,7 @@ class JobStore:
         with self.db.transaction() as cur:
             sets = "status = 'queued', queued_at = ?, updated = ?, cancel_requested = 0, from_stage = ?"
             sets += ", error_code = NULL, error_message = NULL, error_field = NULL, error_file = NULL"
-            sets += ", finished = NULL, eta_s = NULL"
+            sets += ", finished = NULL, eta_s = NULL, dispatched = NULL"
             params: tuple = (now, now, from_stage)
             if summary is not None:
                 sets += ", input = ?"
@@ -302,12 +304,17 @@ class JobStore:
                 (stage, fraction, eta_s, now, now, overall, overall, job_id),
             ).fetchone()
 
-    def beat(self, job_id: str) -> dict | None:
-        """A running job's heartbeat; returns its ``cancel_requested``."""
+    def beat(self, job_id: str, worker: str | None = None) -> dict | None:
+        """A running job's heartbeat; returns its ``cancel_requested``, or None when the job is no longer
+        running under ``worker`` (its lease was taken away: the process must stop)."""
         now = time.time()
+        where, params = "id = ? AND status = 'running'", (now, job_id)
+        if worker is not None:
+            where += " AND worker = ?"
+            params += (worker,)
         with self.db.transaction() as cur:
             return cur.execute(
-                "UPDATE jobs SET heartbeat = ? WHERE id = ? RETURNING cancel_requested", (now, job_id)
+                f"UPDATE jobs SET heartbeat = ? WHERE {where} RETURNING cancel_requested", params
             ).fetchone()
 
     def stage_done(self, job_id: str, stage: str, seconds: float) -> None:
@@ -365,8 +372,8 @@ class JobStore:
         now = time.time()
         with self.db.transaction() as cur:
             cur.execute(
-                "UPDATE jobs SET status = 'queued', worker = NULL, updated = ?, eta_s = NULL"
-                " WHERE id = ? AND status = 'running'",
+                "UPDATE jobs SET status = 'queued', worker = NULL, updated = ?, eta_s = NULL,"
+                " dispatched = NULL WHERE id = ? AND status = 'running'",
                 (now, job_id),
             )
 
@@ -375,6 +382,24 @@ class JobStore:
             rows = self.db.query("SELECT * FROM jobs WHERE status = 'running'")
         else:
             rows = self.db.query("SELECT * FROM jobs WHERE status = 'running' AND worker = ?", (worker,))
+        return [j for j in map(_job, rows) if j is not None]
+
+    def undispatched(self) -> list[dict]:
+        """Queued jobs not yet handed to the distributed queue, oldest first."""
+        rows = self.db.query(
+            "SELECT * FROM jobs WHERE status = 'queued' AND dispatched IS NULL ORDER BY queued_at"
+        )
+        return [j for j in map(_job, rows) if j is not None]
+
+    def mark_dispatched(self, job_id: str) -> None:
+        with self.db.transaction() as cur:
+            cur.execute("UPDATE jobs SET dispatched = ? WHERE id = ?", (time.time(), job_id))
+
+    def stale(self, heartbeat_before: float) -> list[dict]:
+        """Running jobs whose process stopped beating: their worker was lost."""
+        rows = self.db.query(
+            "SELECT * FROM jobs WHERE status = 'running' AND heartbeat < ?", (heartbeat_before,)
+        )
         return [j for j in map(_job, rows) if j is not None]
 
     def clear_from_stage(self, job_id: str) -> None:

@@ -55,6 +55,7 @@ class JobContext:
         gt = sorted(paths["root"].glob("gt_mesh.*"))
         self.gt_mesh: Path | None = gt[0] if gt else None
         self._cancel = bool(job["cancel_requested"])
+        self.worker: str | None = job["worker"]
         self._last: dict[str, float] = {}
         self._stop = threading.Event()
         self._beat = threading.Thread(target=self._heartbeat, daemon=True)
@@ -62,9 +63,14 @@ class JobContext:
 
     def _heartbeat(self) -> None:
         while not self._stop.wait(HEARTBEAT_S):
-            with contextlib.suppress(Exception):  # a busy database must not kill the job
-                row = self.store.beat(self.job_id)
-                self._cancel = bool(row and row["cancel_requested"])
+            try:
+                row = self.store.beat(self.job_id, self.worker)
+            except Exception:  # a busy or briefly unreachable database must not kill the job
+                continue
+            if row is None:  # re-queued after a missed lease and maybe taken by another worker
+                log.error("job %s is no longer ours (lease lost): stopping", self.job_id)
+                os._exit(4)
+            self._cancel = bool(row["cancel_requested"])
 
     def close(self) -> None:
         self._stop.set()

@@ -259,6 +259,15 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_worker(args: argparse.Namespace) -> int:
+    from service.distributed import worker_main
+
+    settings = _settings(args, data_dir="data")
+    queues = args.queues.split(",") if args.queues else [settings.celery_queue]
+    worker_main(settings, queues, hostname=args.hostname)
+    return 0
+
+
 def _cmd_mesh(args: argparse.Namespace) -> int:
     import dataclasses
 
@@ -430,6 +439,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--slots", type=_positive("--slots", 1), default=None, help="jobs that run at once (1)"
     )
     serve.set_defaults(run=_cmd_serve)
+
+    worker = sub.add_parser("worker", help="run a Celery worker of the distributed mode (docs/deploy.md)")
+    worker.add_argument("--queues", default=None, help="comma-separated queues (SPARIS_CELERY_QUEUE: cpu)")
+    worker.add_argument("--data", default=None, help="the shared data folder (SPARIS_DATA_DIR)")
+    worker.add_argument("--hostname", default=None, help="worker name, e.g. gpu0@%%h (one worker per GPU)")
+    worker.set_defaults(run=_cmd_worker)
     return parser
 
 

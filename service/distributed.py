@@ -1,0 +1,187 @@
+"""Distributed mode: jobs run on Celery workers (Redis or RabbitMQ broker) instead of the embedded
+executor. The job store (PostgreSQL, or SQLite on one machine) stays the source of truth; a queue
+message carries only a job id. The task code is the embedded executor's: a spawned child runs
+:func:`service.worker.execute` (CUDA is never initialised in a forked process).
+
+Recovery does not depend on the broker's redelivery (Redis redelivers an unacknowledged message only
+after its visibility timeout, hours for GPU jobs): the API re-queues a running job whose heartbeat is
+older than ``lease_s`` and sends it again; a late duplicate message finds the job taken and does nothing.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import os
+import socket
+import threading
+import time
+from typing import Any
+
+from celery import Celery
+
+from service.executor import MAX_ATTEMPTS
+from service.settings import Settings
+from service.store import JobStore
+from service.worker import child_main
+
+log = logging.getLogger("sparis.distributed")
+TASK = "sparis.run_job"
+
+
+def make_celery(settings: Settings) -> Celery:
+    """The Celery app, configured for hour-long jobs: late acks, one message at a time, redelivery on a
+    lost worker, and a visibility timeout above the longest job, everywhere Celery reads one."""
+    app = Celery("sparis", broker=settings.broker_url)
+    transport: dict[str, Any] = {"visibility_timeout": int(settings.max_runtime_s + 3600)}
+    if settings.broker_prefix:
+        transport["global_keyprefix"] = settings.broker_prefix
+    app.conf.update(
+        task_acks_late=True,
+        task_reject_on_worker_lost=True,
+        worker_prefetch_multiplier=1,
+        worker_concurrency=1,
+        broker_transport_options=transport,
+        result_backend=None,
+        task_ignore_result=True,
+        task_default_queue=settings.celery_queue,
+        broker_connection_retry_on_startup=True,
+        worker_cancel_long_running_tasks_on_connection_loss=False,
+        worker_hijack_root_logger=False,
+    )
+    app.conf.result_backend_transport_options = dict(transport)
+
+    @app.task(name=TASK, bind=True, acks_late=True)
+    def run_job(task: Any, job_id: str) -> str | None:
+        return run_claimed(settings, job_id, worker_name(task.request.hostname))
+
+    return app
+
+
+def worker_name(hostname: str | None) -> str:
+    return f"celery:{hostname or socket.gethostname()}:{os.getpid()}"
+
+
+def queue_for(settings: Settings, options: dict) -> str:
+    """Jobs asking for a CUDA device go to the GPU queue; the rest to the CPU queue."""
+    return (
+        settings.gpu_queue if str(options.get("device", "auto")).startswith("cuda") else settings.celery_queue
+    )
+
+
+def run_claimed(settings: Settings, job_id: str, worker: str) -> str | None:
+    """The task body: take the job if it is still queued, run it in a spawned child, watch it."""
+    store = JobStore(settings.resolved_database_url())
+    job = store.claim(worker, job_id)
+    if job is None:
+        log.info("job %s is not queued (taken, finished or deleted): nothing to do", job_id)
+        return None
+    store.log(job_id, f"started on {worker}")
+    process = multiprocessing.get_context("spawn").Process(
+        target=child_main, args=(settings.model_dump(mode="json"), job_id), name=f"sparis-job-{job_id[:8]}"
+    )
+    process.start()
+    start, cancel_seen = time.monotonic(), None
+    while process.is_alive():
+        process.join(0.5)
+        current = store.get(job_id)
+        now = time.monotonic()
+        if current is None or current["cancel_requested"] or now - start > settings.max_runtime_s:
+            cancel_seen = cancel_seen or now
+        if cancel_seen is not None and now - cancel_seen > settings.cancel_grace_s and process.is_alive():
+            process.terminate()
+            process.join(5)
+            if process.is_alive():
+                process.kill()
+    process.join()
+    current = store.get(job_id)
+    if current is None or current["status"] != "running":
+        return current["status"] if current else None
+    if time.monotonic() - start > settings.max_runtime_s:
+        message = f"the job ran past the limit of {settings.max_runtime_s:.0f} s"
+        store.finish(job_id, "failed", {"code": "runtime_exceeded", "message": message})
+    elif current["cancel_requested"]:
+        store.finish(job_id, "canceled")
+    elif current["attempts"] < MAX_ATTEMPTS:
+        store.requeue(job_id)  # the API sends it again
+        store.log(job_id, f"job process died (exit code {process.exitcode}); queued again")
+    else:
+        message = f"the job process died {current['attempts']} times (last exit code {process.exitcode})"
+        store.finish(job_id, "failed", {"code": "worker_crashed", "message": message})
+    return store.get(job_id)["status"]  # type: ignore[index]
+
+
+class CeleryExecutor:
+    """The API side of distributed mode: sends queued jobs to the broker and re-queues lost ones."""
+
+    def __init__(self, settings: Settings, store: JobStore):
+        self.settings, self.store = settings, store
+        self.celery = make_celery(settings)
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    @property
+    def slots(self) -> int:
+        return self.settings.slots
+
+    def busy(self) -> int:
+        return self.store.count("running")
+
+    def start(self) -> None:
+        self._thread = threading.Thread(target=self._loop, name="sparis-dispatch", daemon=True)
+        self._thread.start()
+
+    def notify(self) -> None:
+        self._wake.set()
+
+    def stop(self, timeout: float = 10.0) -> None:
+        """Jobs keep running on the workers: stopping the API loses nothing."""
+        self._stop.set()
+        self._wake.set()
+        if self._thread is not None:
+            self._thread.join(timeout)
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                self.recover()
+                self.dispatch()
+            except Exception:  # a broker or database hiccup: try again on the next round
+                log.exception("dispatch loop")
+            self._wake.wait(1.0)
+            self._wake.clear()
+
+    def dispatch(self) -> int:
+        sent = 0
+        for job in self.store.undispatched():
+            queue = queue_for(self.settings, job["options"])
+            self.celery.send_task(TASK, args=(job["id"],), queue=queue)
+            self.store.mark_dispatched(job["id"])
+            self.store.log(job["id"], f"sent to queue {queue}")
+            sent += 1
+        return sent
+
+    def recover(self) -> None:
+        """Running jobs whose heartbeat stopped (their worker died) go back to the queue."""
+        for job in self.store.stale(time.time() - self.settings.lease_s):
+            if job["attempts"] >= MAX_ATTEMPTS:
+                message = f"the job's worker was lost {job['attempts']} times"
+                self.store.finish(job["id"], "failed", {"code": "worker_lost", "message": message})
+                continue
+            self.store.requeue(job["id"])
+            self.store.log(
+                job["id"],
+                f"worker {job['worker']} lost (no heartbeat for {self.settings.lease_s:.0f} s); queued again",
+            )
+
+
+def worker_main(settings: Settings, queues: list[str], hostname: str | None = None) -> None:
+    """``sparis worker``: a solo-pool worker (one job at a time; the job itself runs in a spawned child)."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    JobStore(settings.resolved_database_url()).migrate()
+    argv = ["worker", "--pool=solo", "--concurrency=1", "--loglevel=INFO", "-Q", ",".join(queues)]
+    argv += ["--without-gossip", "--without-mingle", "--without-heartbeat"]
+    if hostname:
+        argv += ["--hostname", hostname]
+    make_celery(settings).worker_main(argv)
