@@ -1,5 +1,6 @@
 """Service benchmark: with one job training, ``GET /v1/jobs/{id}`` latency under 50 concurrent clients,
-and a 200 MB upload's throughput on loopback. Prints one JSON document.
+and a 200 MB upload's throughput on loopback. Prints one JSON document. Uses ``wrk`` for the latency
+when it is installed (``apt install wrk``), else a Python load generator that is itself the bottleneck.
 
     python -m benchmarks.service [--clients 50] [--requests 40] [--upload-mb 200] [--runs 3]
 """
@@ -11,6 +12,8 @@ import asyncio
 import hashlib
 import json
 import os
+import re
+import shutil
 import signal
 import socket
 import statistics
@@ -56,6 +59,34 @@ async def _hammer(url: str, path: str, clients: int, requests: int) -> tuple[lis
     return latencies, errors
 
 
+def _wrk(url: str, clients: int, seconds: int) -> dict | None:
+    """Latency percentiles from wrk (a C load generator: the Python one measures mostly itself)."""
+    if shutil.which("wrk") is None:
+        return None
+    out = subprocess.run(
+        ["wrk", "-t1", f"-c{clients}", f"-d{seconds}s", "--latency", url], capture_output=True, text=True
+    ).stdout
+    scale = {"us": 1e-3, "ms": 1.0, "s": 1e3}
+
+    def ms(text: str) -> float:
+        m = re.match(r"([\d.]+)(us|ms|s)", text)
+        assert m, text
+        return round(float(m.group(1)) * scale[m.group(2)], 2)
+
+    pct = dict(re.findall(r"^\s+(50|90|99)%\s+(\S+)", out, re.M))
+    errors = sum(int(n) for n in re.findall(r"Non-2xx or 3xx responses: (\d+)", out))
+    errors += sum(int(n) for n in re.findall(r"(?:connect|read|write|timeout) (\d+)", out))
+    return {
+        "tool": "wrk",
+        "requests": int(re.search(r"(\d+) requests in", out).group(1)),  # type: ignore[union-attr]
+        "errors": errors,
+        "p50_ms": ms(pct["50"]),
+        "p90_ms": ms(pct["90"]),
+        "p99_ms": ms(pct["99"]),
+        "requests_per_s": float(re.search(r"Requests/sec:\s+([\d.]+)", out).group(1)),  # type: ignore[union-attr]
+    }
+
+
 def _pct(values: list[float], q: float) -> float:
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
@@ -75,7 +106,8 @@ def _upload(client: Client, blob_path: Path, size: int) -> float:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--clients", type=int, default=50)
-    p.add_argument("--requests", type=int, default=40, help="requests per client")
+    p.add_argument("--requests", type=int, default=40, help="requests per client (without wrk)")
+    p.add_argument("--seconds", type=int, default=10, help="seconds per run (with wrk)")
     p.add_argument("--upload-mb", type=int, default=200)
     p.add_argument("--runs", type=int, default=3)
     args = p.parse_args(argv)
@@ -97,9 +129,14 @@ def main(argv: list[str] | None = None) -> int:
                 path = f"/v1/jobs/{job.id}"
                 runs = []
                 for _ in range(args.runs):
+                    measured = _wrk(url + path, args.clients, args.seconds)
+                    if measured is not None:
+                        runs.append(measured)
+                        continue
                     lat, errors = asyncio.run(_hammer(url, path, args.clients, args.requests))
                     runs.append(
                         {
+                            "tool": "python httpx (wrk is not installed; this generator is the bottleneck)",
                             "requests": len(lat),
                             "errors": errors,
                             "p50_ms": round(1000 * _pct(lat, 0.5), 2),

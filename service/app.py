@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import gc
 import logging
 import threading
 import time
@@ -60,6 +61,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         thread = threading.Thread(target=janitor, name="sparis-janitor", daemon=True)
         thread.start()
         clean_expired(settings, store)
+        # The app's many long-lived objects leave the collector's view: full collections, which
+        # otherwise stall requests for tens of milliseconds, stay short.
+        gc.collect()
+        gc.freeze()
         try:
             yield
         finally:

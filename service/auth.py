@@ -29,7 +29,8 @@ def _known(digest: str, hashes: list[str]) -> bool:
     return any(hmac.compare_digest(digest, h.lower()) for h in hashes)
 
 
-def principal(request: Request) -> Principal:
+async def principal(request: Request) -> Principal:
+    # async: a sync dependency would cost every request a hop to the thread pool
     settings = request.app.state.settings
     if not settings.auth_enabled:
         return Principal(owner=None, admin=True)

@@ -154,11 +154,12 @@ class CeleryExecutor:
 
     def dispatch(self) -> int:
         sent = 0
-        for job in self.store.undispatched():
+        for job in self.store.undispatched(time.time() - self.settings.redispatch_s):
             queue = queue_for(self.settings, job["options"])
             self.celery.send_task(TASK, args=(job["id"],), queue=queue)
             self.store.mark_dispatched(job["id"])
-            self.store.log(job["id"], f"sent to queue {queue}")
+            again = " again (still queued)" if job.get("dispatched") else ""
+            self.store.log(job["id"], f"sent to queue {queue}{again}")
             sent += 1
         return sent
 

@@ -95,6 +95,8 @@ class EmbeddedExecutor:
 
     def _fill(self) -> None:
         while len(self._running) < self.slots and not self._stop.is_set():
+            if not self.store.count("queued"):  # a read: no write transaction four times a second
+                return
             job = self.store.claim(self.worker)
             if job is None:
                 return

@@ -104,14 +104,24 @@ class CreateRequest(BaseModel):
     options: dict[str, Any] = Field(default_factory=dict)
 
 
+def job_dict(job: dict) -> dict[str, Any]:
+    """A stored job as the :class:`Job` body, built without pydantic (the hot polling path)."""
+    body = {k: job[k] for k in _JOB_FIELDS}
+    body["error"] = (
+        {
+            "code": job["error_code"],
+            "message": job["error_message"] or "",
+            "field": job["error_field"],
+            "file": job["error_file"],
+        }
+        if job.get("error_code")
+        else None
+    )
+    return body
+
+
 def job_view(job: dict) -> Job:
-    error = None
-    if job.get("error_code"):
-        error = JobError(
-            code=job["error_code"],
-            message=job["error_message"] or "",
-            field=job["error_field"],
-            file=job["error_file"],
-        )
-    fields = {k: job[k] for k in Job.model_fields if k in job and k != "error"}
-    return Job(**fields, error=error)
+    return Job(**job_dict(job))
+
+
+_JOB_FIELDS = [k for k in Job.model_fields if k != "error"]

@@ -19,6 +19,7 @@ class Settings(BaseSettings):
     data_dir: Path = Field(Path("sparis-data"), description="jobs database, uploads and bundles")
     host: str = Field("127.0.0.1", description="address to listen on")
     port: int = Field(8000, description="port to listen on")
+    access_log: bool = Field(False, description="log every request (uvicorn's access log)")
     slots: int = Field(1, ge=1, description="jobs that run at once (embedded executor)")
     executor: Literal["embedded", "celery"] = Field("embedded", description="where jobs run")
     database_url: str | None = Field(None, description="job store; default sqlite:///DATA_DIR/jobs.db")
@@ -26,6 +27,10 @@ class Settings(BaseSettings):
         "service.runners:PipelineRunner", description="module:Class that runs a job (tests inject a fake)"
     )
     runner_args: dict = Field(default_factory=dict, description="keyword arguments of the runner")
+    job_nice: int = Field(10, ge=0, le=19, description="niceness of job processes: the API stays responsive")
+    job_sched_idle: bool = Field(
+        True, description="Linux: run job processes under SCHED_IDLE (they yield to everything else)"
+    )
     job_threads: int | None = Field(None, ge=1, description="torch threads per job (default: torch's)")
 
     max_upload_bytes: int = Field(4 * GIB, description="largest total upload of one job")
@@ -48,6 +53,11 @@ class Settings(BaseSettings):
     celery_queue: str = Field("cpu", description="queue of jobs on the CPU (executor celery)")
     gpu_queue: str = Field("gpu", description="queue of jobs whose device option asks for CUDA")
     broker_prefix: str = Field("", description="prefix of every Redis key the broker uses (sharing a Redis)")
+    redispatch_s: float = Field(
+        300.0,
+        gt=0,
+        description="a job still queued this long after it was sent is sent again (lost messages)",
+    )
     lease_s: float = Field(60.0, gt=0, description="a running job with no heartbeat this long is re-queued")
 
     @property

@@ -308,7 +308,8 @@ class JobStore:
         """A running job's heartbeat; returns its ``cancel_requested``, or None when the job is no longer
         running under ``worker`` (its lease was taken away: the process must stop)."""
         now = time.time()
-        where, params = "id = ? AND status = 'running'", (now, job_id)
+        where = "id = ? AND status = 'running'"
+        params: tuple = (now, job_id)
         if worker is not None:
             where += " AND worker = ?"
             params += (worker,)
@@ -384,10 +385,13 @@ class JobStore:
             rows = self.db.query("SELECT * FROM jobs WHERE status = 'running' AND worker = ?", (worker,))
         return [j for j in map(_job, rows) if j is not None]
 
-    def undispatched(self) -> list[dict]:
-        """Queued jobs not yet handed to the distributed queue, oldest first."""
+    def undispatched(self, sent_before: float | None = None) -> list[dict]:
+        """Queued jobs not yet handed to the distributed queue, or handed before ``sent_before`` (their
+        message may be lost: a broker restarted without persistence), oldest first."""
+        where = "dispatched IS NULL" if sent_before is None else "(dispatched IS NULL OR dispatched < ?)"
+        params = () if sent_before is None else (sent_before,)
         rows = self.db.query(
-            "SELECT * FROM jobs WHERE status = 'queued' AND dispatched IS NULL ORDER BY queued_at"
+            f"SELECT * FROM jobs WHERE status = 'queued' AND {where} ORDER BY queued_at", params
         )
         return [j for j in map(_job, rows) if j is not None]
 

@@ -161,11 +161,21 @@ def _watch_parent() -> None:
     threading.Thread(target=watch, daemon=True).start()
 
 
+def lower_priority(settings: Settings) -> None:
+    """Training yields the CPU to the API process (and its threads, created later, inherit this)."""
+    if settings.job_nice:
+        os.nice(settings.job_nice)
+    if settings.job_sched_idle and hasattr(os, "sched_setscheduler"):
+        with contextlib.suppress(OSError):
+            os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+
+
 def child_main(settings_data: dict, job_id: str) -> None:
     """Entry point of the embedded executor's spawned process."""
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     _watch_parent()
     settings = Settings(**settings_data)
+    lower_priority(settings)
     store = JobStore(settings.resolved_database_url())
     with job_lock(job_paths(settings.data_dir, job_id)["root"]):
         execute(store, settings, job_id)

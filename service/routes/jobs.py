@@ -18,7 +18,17 @@ from starlette.datastructures import UploadFile
 from service import uploads
 from service.auth import Principal, principal
 from service.errors import ApiError, not_found
-from service.schemas import CreateRequest, FileInfo, FileList, Job, JobList, LogList, RestartRequest, job_view
+from service.schemas import (
+    CreateRequest,
+    FileInfo,
+    FileList,
+    Job,
+    JobList,
+    LogList,
+    RestartRequest,
+    job_dict,
+    job_view,
+)
 from service.store import STAGES, STATUSES, TERMINAL, JobStore
 from service.worker import job_paths
 
@@ -238,8 +248,11 @@ def list_jobs(
 
 
 @router.get("/{job_id}", response_model=Job)
-def get_job(request: Request, caller: Caller, job_id: str) -> Job:
-    return job_view(_job(request, caller, job_id))
+async def get_job(request: Request, caller: Caller, job_id: str) -> Response:
+    # Every client polls this: answered on the event loop (a WAL read takes well under a millisecond)
+    # with the body built directly, no thread hop and no second validation.
+    body = json.dumps(job_dict(_job(request, caller, job_id)))
+    return Response(body, media_type="application/json")
 
 
 @router.put("/{job_id}/files/{name:path}", response_model=FileInfo)

@@ -59,6 +59,7 @@ def cluster(request, tmp_path):
         "SPARIS_CELERY_QUEUE": f"cpu-{uid}",
         "SPARIS_GPU_QUEUE": f"gpu-{uid}",
         "SPARIS_LEASE_S": "6",
+        "SPARIS_REDISPATCH_S": "20",
         "SPARIS_JOB_THREADS": "1",
     }
     c = Cluster(tmp_path, env)
@@ -120,7 +121,7 @@ class Cluster:
             )
         deadline = time.monotonic() + 60
         while b"ready." not in log.read_bytes():
-            assert proc.poll() is None, log.read_text()[-2000:]
+            assert proc.poll() is None, f"worker {name} exited at start:\n{log.read_text()[-3000:]}"
             assert time.monotonic() < deadline, "worker did not start"
             time.sleep(0.2)
         self.workers.append(proc)
@@ -150,13 +151,7 @@ def test_jobs_spread_over_two_workers(cluster, tiny_dataset):
     with Client(server.url) as client:
         jobs = [client.submit(tiny_dataset.root, options={"profile": "smoke"}) for _ in range(3)]
         for job in jobs:
-            try:
-                job.wait(timeout_s=90, check=False)
-            finally:
-                print("JOBLOG", job.id, job.logs())
-                for f in sorted(cluster.tmp.glob("*.log")):
-                    print("FILE", f.name, f.read_text()[-1500:])
-            assert job.data["status"] == "succeeded", job.logs()
+            assert job.wait(timeout_s=120, check=False)["status"] == "succeeded", job.logs()
             assert job.logs().count("job succeeded") == 1
         used = set().union(*(_workers_of(j) for j in jobs))
         assert used == {"w1@" + socket.gethostname(), "w2@" + socket.gethostname()}, used
