@@ -1,0 +1,84 @@
+"""TSDF fusion of depth maps (the benchmark's baseline: the priors fused directly, without training).
+
+Curless & Levoy-style: each voxel averages the truncated signed distance ``depth(pixel) - z(voxel)``
+over the views that see it; the surface is the zero level set. Numpy only; no learning.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+from skimage.measure import marching_cubes
+
+
+def splat_depths(
+    pixels: np.ndarray, depths: np.ndarray, width: int, height: int, radius: int = 2
+) -> np.ndarray:
+    """Sparse z-depths at ``(N, 2)`` pixels (x, y; centres at integers) -> an ``(H, W)`` map, NaN where
+    unknown; each depth fills a ``(2 r + 1)^2`` square (the nearest sample wins where squares overlap)."""
+    out = np.full((height, width), np.nan, np.float32)
+    best = np.full((height, width), np.inf, np.float32)
+    cx, cy = np.round(pixels[:, 0]).astype(int), np.round(pixels[:, 1]).astype(int)
+    for dy in range(-radius, radius + 1):
+        for dx in range(-radius, radius + 1):
+            x, y = cx + dx, cy + dy
+            ok = (x >= 0) & (x < width) & (y >= 0) & (y < height)
+            dist = float(dx * dx + dy * dy)
+            xs, ys, d = x[ok], y[ok], depths[ok]
+            closer = dist < best[ys, xs]
+            out[ys[closer], xs[closer]] = d[closer]
+            best[ys[closer], xs[closer]] = dist
+    return out
+
+
+def tsdf_fuse(
+    depth_maps: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    voxel: float,
+    truncation: float,
+    chunk: int = 1 << 20,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Fuse ``(V, H, W)`` z-depth maps (NaN = unknown) into a grid over the box ``lo``..``hi`` (metres).
+
+    Args:
+        K: ``(V, 3, 3)``; c2w: ``(V, 4, 4)`` OpenCV axes.
+    Returns:
+        ``tsdf (X, Y, Z)`` in [-1, 1] (positive in front of the surface) and ``weight (X, Y, Z)``.
+    """
+    V, H, W = depth_maps.shape
+    axes = [lo[i] + voxel * (np.arange(int(np.ceil((hi[i] - lo[i]) / voxel)) + 1)) for i in range(3)]
+    shape = tuple(len(a) for a in axes)
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    tsdf = np.zeros(len(grid), np.float32)
+    weight = np.zeros(len(grid), np.float32)
+    w2c = np.linalg.inv(c2w)
+    for s in range(0, len(grid), chunk):
+        pts = grid[s : s + chunk]
+        acc, cnt = np.zeros(len(pts), np.float32), np.zeros(len(pts), np.float32)
+        for v in range(V):
+            cam = pts @ w2c[v, :3, :3].T + w2c[v, :3, 3]
+            z = cam[:, 2]
+            front = z > 1e-6
+            uv = cam[:, :2] / np.where(front, z, 1.0)[:, None] * K[v, [0, 1], [0, 1]] + K[v, :2, 2]
+            u, w_ = np.round(uv[:, 0]).astype(int), np.round(uv[:, 1]).astype(int)
+            inside = front & (u >= 0) & (u < W) & (w_ >= 0) & (w_ < H)
+            d = np.full(len(pts), np.nan, np.float32)
+            d[inside] = depth_maps[v, w_[inside], u[inside]]
+            sdf = d - z
+            use = np.isfinite(sdf) & (sdf > -truncation)
+            acc[use] += np.minimum(sdf[use] / truncation, 1.0)
+            cnt[use] += 1
+        tsdf[s : s + chunk] = np.where(cnt > 0, acc / np.maximum(cnt, 1), 1.0)
+        weight[s : s + chunk] = cnt
+    return tsdf.reshape(shape), weight.reshape(shape)
+
+
+def tsdf_mesh(tsdf: np.ndarray, weight: np.ndarray, lo: np.ndarray, voxel: float) -> trimesh.Trimesh:
+    """The zero level set where some view saw the voxel, in world coordinates (metres)."""
+    if weight.max() == 0 or tsdf.min() > 0 or tsdf.max() < 0:
+        return trimesh.Trimesh()
+    verts, faces, _, _ = marching_cubes(tsdf, level=0.0, mask=weight > 0)
+    return trimesh.Trimesh(verts * voxel + lo, faces, process=False)

@@ -1,0 +1,18 @@
+"""The reconstruction benchmark's tiny mode runs end to end and prints its document (the CI sanity check)."""
+
+from __future__ import annotations
+
+import json
+
+from benchmarks.reconstruct import main
+
+
+def test_reconstruct_benchmark_tiny_mode(capsys):
+    assert main(["--tiny"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["mode"] == "tiny" and doc["machine"]["cpus"] >= 1
+    (row,) = doc["scenes"]
+    assert "error" not in row, row
+    assert 0 <= row["fscore"] <= 1 and row["peak_rss_mb"] > 0
+    assert set(row["seconds"]) == {"input", "sampling", "matches", "priors", "training", "mesh", "metrics"}
+    assert "fscore" in row["baseline_tsdf"] and doc["medians"]["fscore"] == row["fscore"]
