@@ -30,8 +30,9 @@ class PipelineRunner:
         from sparis.pipeline.run import reconstruct
         from sparis.priors.matching import MatcherUnavailable
 
-        if self.threads:
-            torch.set_num_threads(self.threads)
+        threads = self.threads or ctx.threads
+        if threads:
+            torch.set_num_threads(threads)
         try:
             options = parse_options(ctx.options)
         except OptionError as err:

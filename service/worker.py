@@ -46,8 +46,9 @@ def job_paths(data_dir: Path, job_id: str) -> dict[str, Path]:
 class JobContext:
     """What a runner sees of its job: paths, options, and the calls that report back."""
 
-    def __init__(self, store: JobStore, job: dict, data_dir: Path):
+    def __init__(self, store: JobStore, job: dict, data_dir: Path, threads: int | None = None):
         self.store, self.job_id = store, job["id"]
+        self.threads = threads  #: torch threads for the job (None: torch's default)
         self.options: dict[str, Any] = job["options"]
         self.from_stage: str | None = job["from_stage"]
         paths = job_paths(data_dir, self.job_id)
@@ -125,7 +126,7 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
     job = store.get(job_id)
     if job is None or job["status"] != "running":
         return None
-    ctx = JobContext(store, job, settings.data_dir)
+    ctx = JobContext(store, job, settings.data_dir, threads=settings.job_threads)
     status, error = "failed", None
     try:
         if job["attempts"] > 1:
