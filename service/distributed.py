@@ -20,10 +20,9 @@ from typing import Any
 
 from celery import Celery
 
-from service.executor import MAX_ATTEMPTS
 from service.settings import Settings
 from service.store import JobStore
-from service.worker import child_main
+from service.worker import MAX_ATTEMPTS, child_main, settle
 
 log = logging.getLogger("sparis.distributed")
 TASK = "sparis.run_job"
@@ -94,21 +93,9 @@ def run_claimed(settings: Settings, job_id: str, worker: str) -> str | None:
             if process.is_alive():
                 process.kill()
     process.join()
-    current = store.get(job_id)
-    if current is None or current["status"] != "running":
-        return current["status"] if current else None
-    if time.monotonic() - start > settings.max_runtime_s:
-        message = f"the job ran past the limit of {settings.max_runtime_s:.0f} s"
-        store.finish(job_id, "failed", {"code": "runtime_exceeded", "message": message})
-    elif current["cancel_requested"]:
-        store.finish(job_id, "canceled")
-    elif current["attempts"] < MAX_ATTEMPTS:
-        store.requeue(job_id)  # the API sends it again
-        store.log(job_id, f"job process died (exit code {process.exitcode}); queued again")
-    else:
-        message = f"the job process died {current['attempts']} times (last exit code {process.exitcode})"
-        store.finish(job_id, "failed", {"code": "worker_crashed", "message": message})
-    return store.get(job_id)["status"]  # type: ignore[index]
+    return settle(
+        store, settings, job_id, process.exitcode, time.monotonic() - start > settings.max_runtime_s
+    )
 
 
 class CeleryExecutor:

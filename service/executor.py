@@ -15,11 +15,9 @@ from multiprocessing.process import BaseProcess
 
 from service.settings import Settings
 from service.store import JobStore
-from service.worker import child_main
+from service.worker import child_main, settle
 
 log = logging.getLogger("sparis.executor")
-#: A job whose process dies without finishing it is retried until it has had this many attempts.
-MAX_ATTEMPTS = 3
 
 
 @dataclass
@@ -116,23 +114,7 @@ class EmbeddedExecutor:
                 continue
             run.process.join()
             del self._running[job_id]
-            job = self.store.get(job_id)
-            if job is None or job["status"] != "running":
-                continue  # the process finished its job (or it was deleted)
-            if run.overtime:
-                message = f"the job ran past the limit of {self.settings.max_runtime_s:.0f} s"
-                self.store.finish(job_id, "failed", {"code": "runtime_exceeded", "message": message})
-            elif job["cancel_requested"]:
-                self.store.finish(job_id, "canceled")
-                self.store.log(job_id, "job canceled (process terminated)")
-            elif job["attempts"] < MAX_ATTEMPTS:
-                self.store.requeue(job_id)
-                self.store.log(job_id, f"job process died (exit code {run.process.exitcode}); queued again")
-            else:
-                message = (
-                    f"the job process died {job['attempts']} times (last exit code {run.process.exitcode})"
-                )
-                self.store.finish(job_id, "failed", {"code": "worker_crashed", "message": message})
+            settle(self.store, self.settings, job_id, run.process.exitcode, run.overtime)
 
     def _police(self) -> None:
         """Terminate what was canceled and did not stop by itself, or ran past the runtime limit."""

@@ -149,6 +149,34 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
     return status
 
 
+#: A job whose process dies without finishing it is retried until it has had this many attempts.
+MAX_ATTEMPTS = 3
+
+
+def settle(
+    store: JobStore, settings: Settings, job_id: str, exitcode: int | None, overtime: bool
+) -> str | None:
+    """After a job's process exited: leave a job it finished alone; otherwise fail it for running
+    too long, mark it canceled, queue it again, or fail it after :data:`MAX_ATTEMPTS` deaths."""
+    job = store.get(job_id)
+    if job is None or job["status"] != "running":
+        return job["status"] if job else None
+    if overtime:
+        message = f"the job ran past the limit of {settings.max_runtime_s:.0f} s"
+        store.finish(job_id, "failed", {"code": "runtime_exceeded", "message": message})
+    elif job["cancel_requested"]:
+        store.finish(job_id, "canceled")
+        store.log(job_id, "job canceled (process terminated)")
+    elif job["attempts"] < MAX_ATTEMPTS:
+        store.requeue(job_id)
+        store.log(job_id, f"job process died (exit code {exitcode}); queued again")
+    else:
+        message = f"the job process died {job['attempts']} times (last exit code {exitcode})"
+        store.finish(job_id, "failed", {"code": "worker_crashed", "message": message})
+    settled = store.get(job_id)
+    return settled["status"] if settled else None
+
+
 def _watch_parent() -> None:
     """Exit when the process that spawned us dies (kill -9 of the server): the restarted server resumes."""
     parent = os.getppid()
