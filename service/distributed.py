@@ -14,12 +14,12 @@ import logging
 import multiprocessing
 import os
 import socket
-import threading
 import time
 from typing import Any
 
 from celery import Celery
 
+from service.executor import Executor
 from service.settings import Settings
 from service.store import JobStore
 from service.worker import MAX_ATTEMPTS, child_main, settle
@@ -98,46 +98,23 @@ def run_claimed(settings: Settings, job_id: str, worker: str) -> str | None:
     )
 
 
-class CeleryExecutor:
-    """The API side of distributed mode: sends queued jobs to the broker and re-queues lost ones."""
+class CeleryExecutor(Executor):
+    """The API side of distributed mode: sends queued jobs to the broker and re-queues lost ones.
+    Stopping it loses nothing: the jobs keep running on the workers."""
+
+    name = "sparis-dispatch"
+    interval = 1.0
 
     def __init__(self, settings: Settings, store: JobStore):
-        self.settings, self.store = settings, store
+        super().__init__(settings, store)
         self.celery = make_celery(settings)
-        self._wake = threading.Event()
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
-
-    @property
-    def slots(self) -> int:
-        return self.settings.slots
 
     def busy(self) -> int:
         return self.store.count("running")
 
-    def start(self) -> None:
-        self._thread = threading.Thread(target=self._loop, name="sparis-dispatch", daemon=True)
-        self._thread.start()
-
-    def notify(self) -> None:
-        self._wake.set()
-
-    def stop(self, timeout: float = 10.0) -> None:
-        """Jobs keep running on the workers: stopping the API loses nothing."""
-        self._stop.set()
-        self._wake.set()
-        if self._thread is not None:
-            self._thread.join(timeout)
-
-    def _loop(self) -> None:
-        while not self._stop.is_set():
-            try:
-                self.recover()
-                self.dispatch()
-            except Exception:  # a broker or database hiccup: try again on the next round
-                log.exception("dispatch loop")
-            self._wake.wait(1.0)
-            self._wake.clear()
+    def tick(self) -> None:
+        self.recover()
+        self.dispatch()
 
     def dispatch(self) -> int:
         sent = 0

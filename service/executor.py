@@ -29,12 +29,15 @@ class _Running:
     terminated: float | None = None
 
 
-class EmbeddedExecutor:
+class Executor:
+    """What the API process drives: a thread that runs :meth:`tick` every ``interval`` seconds, or
+    sooner after :meth:`notify`; a failing tick (a busy database, a broker hiccup) is logged and retried."""
+
+    name = "sparis-executor"
+    interval = 0.25
+
     def __init__(self, settings: Settings, store: JobStore):
         self.settings, self.store = settings, store
-        self.worker = f"embedded:{socket.gethostname()}:{os.getpid()}"
-        self._mp = multiprocessing.get_context("spawn")
-        self._running: dict[str, _Running] = {}
         self._wake = threading.Event()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -43,13 +46,45 @@ class EmbeddedExecutor:
     def slots(self) -> int:
         return self.settings.slots
 
+    def start(self) -> None:
+        self._thread = threading.Thread(target=self._loop, name=self.name, daemon=True)
+        self._thread.start()
+
+    def notify(self) -> None:
+        self._wake.set()
+
+    def stop(self, timeout: float = 10.0) -> None:
+        self._stop.set()
+        self._wake.set()
+        if self._thread is not None:
+            self._thread.join(timeout)
+
+    def tick(self) -> None:
+        raise NotImplementedError
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                self.tick()
+            except Exception:
+                log.exception("%s loop", self.name)
+            self._wake.wait(self.interval)
+            self._wake.clear()
+
+
+class EmbeddedExecutor(Executor):
+    def __init__(self, settings: Settings, store: JobStore):
+        super().__init__(settings, store)
+        self.worker = f"embedded:{socket.gethostname()}:{os.getpid()}"
+        self._mp = multiprocessing.get_context("spawn")
+        self._running: dict[str, _Running] = {}
+
     def busy(self) -> int:
         return len(self._running)
 
     def start(self) -> None:
         self.reconcile()
-        self._thread = threading.Thread(target=self._loop, name="sparis-executor", daemon=True)
-        self._thread.start()
+        super().start()
 
     def reconcile(self) -> None:
         """Jobs left ``running`` by a server that died go back to the queue, in their original order."""
@@ -59,15 +94,9 @@ class EmbeddedExecutor:
                 job["id"], "server restarted: job queued again, resumes from its last finished stage"
             )
 
-    def notify(self) -> None:
-        self._wake.set()
-
     def stop(self, timeout: float = 10.0) -> None:
         """Stop the loop; running jobs are terminated and queued again (they resume on the next start)."""
-        self._stop.set()
-        self._wake.set()
-        if self._thread is not None:
-            self._thread.join(timeout)
+        super().stop(timeout)
         for job_id, run in list(self._running.items()):
             run.process.terminate()
             run.process.join(5)
@@ -80,16 +109,10 @@ class EmbeddedExecutor:
 
     # --- the loop -----------------------------------------------------------------------------------
 
-    def _loop(self) -> None:
-        while not self._stop.is_set():
-            try:
-                self._reap()
-                self._police()
-                self._fill()
-            except Exception:  # a busy database must not stop the executor
-                log.exception("executor loop")
-            self._wake.wait(0.25)
-            self._wake.clear()
+    def tick(self) -> None:
+        self._reap()
+        self._police()
+        self._fill()
 
     def _fill(self) -> None:
         while len(self._running) < self.slots and not self._stop.is_set():

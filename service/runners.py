@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from service.store import STAGES
+from service.uploads import dataset_path
 from service.worker import JobCanceled, JobContext, JobFailed
 
 MESH_FORMATS = ("ply", "obj", "glb")
@@ -65,18 +66,11 @@ class PipelineRunner:
         except Cancelled:
             raise JobCanceled("canceled") from None
         except DatasetError as err:
-            raise JobFailed(err.code, err.message, field=err.field, file=_rel(err.file, ctx)) from None
+            raise JobFailed(
+                err.code, err.message, field=err.field, file=dataset_path(err.file, ctx.input_dir)
+            ) from None
         except (BundleError, MatcherUnavailable) as err:
             raise JobFailed("pipeline_error", str(err)) from None
-
-
-def _rel(file: str | Path | None, ctx: JobContext) -> str | None:
-    if file is None:
-        return None
-    try:
-        return str(Path(file).resolve().relative_to(ctx.input_dir.resolve()))
-    except ValueError:
-        return Path(file).name
 
 
 class FakeRunner:

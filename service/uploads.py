@@ -205,7 +205,9 @@ def validate_dataset(input_dir: Path, settings: Settings) -> dict:
     from sparis.data.importers import detect_format, image_size, load_dataset, read_image
 
     def problem(err: DatasetError, status: int = 422) -> ApiError:
-        return ApiError(status, err.code, err.message, field=err.field, file=_rel(err.file, input_dir))
+        return ApiError(
+            status, err.code, err.message, field=err.field, file=dataset_path(err.file, input_dir)
+        )
 
     try:
         name = detect_format(input_dir)
@@ -223,7 +225,7 @@ def validate_dataset(input_dir: Path, settings: Settings) -> dict:
                     "image_too_large",
                     f"{w}x{h} exceeds the limit of {settings.max_pixels} pixels",
                     field=f"frames[{i}].image",
-                    file=_rel(path, input_dir),
+                    file=dataset_path(path, input_dir),
                 )
         load_dataset(input_dir, format=name, check_images=True)
         for frame in dataset.frames:
@@ -255,7 +257,8 @@ def validate_mesh(path: Path) -> dict:
     return {"vertices": len(mesh.vertices), "faces": len(mesh.faces)}
 
 
-def _rel(file: str | Path | None, root: Path) -> str | None:
+def dataset_path(file: str | Path | None, root: Path) -> str | None:
+    """An error's file as a path inside the dataset (what the client uploaded), else its name."""
     if file is None:
         return None
     try:
