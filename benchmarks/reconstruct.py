@@ -43,7 +43,7 @@ def _baseline(bundle_path: Path) -> dict:
     import trimesh
 
     from sparis.data.bundle import Bundle
-    from sparis.mesh.fusion import splat_depths, tsdf_fuse, tsdf_mesh
+    from sparis.mesh.fusion import prior_tsdf, tsdf_mesh
     from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
     from sparis.pipeline.priors import read_priors
     from sparis.priors.build import view_points_world
@@ -53,10 +53,10 @@ def _baseline(bundle_path: Path) -> dict:
     priors = [p for p in read_priors(bundle) if len(p.depth)]
     views = [p.view for p in priors]
     start = time.perf_counter()
-    depth = np.stack([splat_depths(p.pixel, p.depth, w, h, radius=3) for p in priors])
     pts = np.concatenate([view_points_world(p, bundle.K, bundle.c2w) for p in priors])
-    lo, hi = np.quantile(pts, 0.005, axis=0) - 0.1, np.quantile(pts, 0.995, axis=0) + 0.1
-    tsdf, weight = tsdf_fuse(depth, bundle.K[views], bundle.c2w[views], lo, hi, voxel=0.03, truncation=0.09)
+    tsdf, weight, lo = prior_tsdf(
+        [p.pixel for p in priors], [p.depth for p in priors], pts, bundle.K[views], bundle.c2w[views], w, h
+    )
     mesh = tsdf_mesh(tsdf, weight, lo, 0.03)
     seconds = round(time.perf_counter() - start, 1)
     gt = bundle.gt_mesh()
@@ -131,7 +131,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--profile", default="fast")
     p.add_argument("--iterations", type=int, default=None, help="override the profile's iterations")
     p.add_argument("--no-baseline", action="store_true", help="skip the TSDF baseline")
+    p.add_argument(
+        "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"
+    )
     args = p.parse_args(argv)
+    rows_wanted = [r for r in args.rows.split(",") if r]
+    unknown = sorted(set(rows_wanted) - set(ABLATION_ROWS))
+    if unknown:
+        p.error(f"--rows: unknown {unknown}; rows are {ABLATION_ROWS}")
     base = {"profile": "smoke" if args.tiny else args.profile}
     if args.iterations:
         base["iterations"] = args.iterations
@@ -140,7 +147,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.tiny:
         rows.append(run_scene(0, 4, base, "all", baseline=not args.no_baseline, tiny=True))
     elif args.ablation:
-        for name in ABLATION_ROWS:
+        for name in rows_wanted:
             extra = {"angular_filter": False} if name == "no_angular_filter" else {"ablation": name}
             rows.append(run_scene(7, 20, {**base, **extra}, name, baseline=False))
     else:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, replace
 
+from sparis.engine.warmstart import WarmStartConfig
 from sparis.fields.encoding import GridConfig
 from sparis.fields.sdf import FieldConfig
 from sparis.models.losses import LossConfig
@@ -45,6 +46,7 @@ class ReconstructionConfig:
     render: RenderConfig = dataclasses.field(default_factory=RenderConfig)  #: sampling and rendering
     loss: LossConfig = dataclasses.field(default_factory=LossConfig)  #: loss weights and variants
     train: TrainConfig = dataclasses.field(default_factory=TrainConfig)  #: schedule
+    warm_start: WarmStartConfig = dataclasses.field(default_factory=WarmStartConfig)  #: fit to priors first
     mesh: MeshConfig = dataclasses.field(default_factory=MeshConfig)  #: extraction
 
 
@@ -65,7 +67,8 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # (0.6 s per iteration measured on the 20-view toy room).
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
-        train=TrainConfig(iterations=1000, rays=384, prior_rays=96),
+        train=TrainConfig(iterations=700, rays=384, prior_rays=96),
+        warm_start=WarmStartConfig(iterations=300),
     ),
     # The paper's network and schedule, for GPUs: 8x256 MLP on positional encoding, 200k iterations.
     "paper": ReconstructionConfig(
@@ -99,6 +102,9 @@ def profile(name: str, ablation: str | None = None) -> ReconstructionConfig:
         if ablation not in ABLATIONS:
             raise ValueError(f"unknown ablation {ablation!r}; ablations are {sorted(ABLATIONS)}")
         config = replace(config, loss=replace(config.loss, **ABLATIONS[ablation]))  # type: ignore[arg-type]
+        if config.loss.depth == 0 and config.loss.reprojection == 0:
+            # the warm start uses the triangulated depth priors: a row without them must not
+            config = replace(config, warm_start=replace(config.warm_start, iterations=0))
     return config
 
 

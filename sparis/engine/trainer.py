@@ -14,6 +14,7 @@ import zarr
 
 from sparis.data.bundle import Bundle, read_array, read_attr, write_array
 from sparis.engine.config import ReconstructionConfig
+from sparis.engine.warmstart import fit_targets, warm_start
 from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
 from sparis.models.batch import Key
@@ -199,6 +200,32 @@ class Trainer:
         write_array(group, "checkpoint", np.frombuffer(self.state(), dtype=np.uint8))
         group.attrs.update({"iteration": self.iteration, "history": self.history[-400:]})
 
+    def _warm_start(self, group) -> None:
+        began = time.perf_counter()
+        cfg = self.config.warm_start
+        targets = fit_targets(
+            list(self.priors.values()),
+            self.bundle.K,
+            self.bundle.c2w,
+            self.width,
+            self.height,
+            self.norm_from_world.cpu().numpy().astype(np.float64),
+            cfg,
+        )
+        if targets is None:
+            return
+        losses = warm_start(self.model.sdf, targets, cfg, seed=self.config.train.seed)
+        with torch.no_grad():
+            self.model.beta_param.fill_(max(cfg.beta - self.config.render.beta_min, 0.0))
+        group.attrs["warm_start"] = {
+            "iterations": cfg.iterations,
+            "band_voxels": len(targets.band),
+            "free_voxels": len(targets.free),
+            "losses": losses,
+            "seconds": round(time.perf_counter() - began, 2),
+        }
+        self.save_checkpoint(group)
+
     # --- the loop ----------------------------------------------------------------------------------
 
     def run(self) -> dict[str, float]:
@@ -208,6 +235,8 @@ class Trainer:
             if "checkpoint" in group:
                 self.load(read_array(group, "checkpoint").tobytes())
                 self.history = list(group.attrs.get("history", []))  # type: ignore[arg-type]
+            elif self.config.warm_start.iterations > 0 and self.priors:
+                self._warm_start(group)
             start, first = time.perf_counter(), self.iteration
             last: dict[str, float] = {}
             while self.iteration < cfg.iterations:

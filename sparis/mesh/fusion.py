@@ -82,3 +82,31 @@ def tsdf_mesh(tsdf: np.ndarray, weight: np.ndarray, lo: np.ndarray, voxel: float
         return trimesh.Trimesh()
     verts, faces, _, _ = marching_cubes(tsdf, level=0.0, mask=weight > 0)
     return trimesh.Trimesh(verts * voxel + lo, faces, process=False)
+
+
+def prior_tsdf(
+    pixels: list[np.ndarray],
+    depths: list[np.ndarray],
+    points: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    width: int,
+    height: int,
+    voxel: float = 0.03,
+    truncation: float = 0.09,
+    radius: int = 3,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Sparse per-view prior depths (metres) fused into a TSDF over the box their world points span.
+
+    Args:
+        pixels: per view ``(N_v, 2)``; depths: per view ``(N_v,)`` z-depth; points: ``(N, 3)`` the priors'
+        world points (they set the box); K ``(V, 3, 3)`` and c2w ``(V, 4, 4)`` of those views.
+    Returns:
+        ``tsdf (X, Y, Z)``, ``weight (X, Y, Z)`` (as :func:`tsdf_fuse`) and the grid origin ``lo (3,)``.
+    """
+    depth = np.stack([splat_depths(p, d, width, height, radius) for p, d in zip(pixels, depths, strict=True)])
+    # quantiles: a few bad triangulations must not blow the grid up
+    lo = np.quantile(points, 0.005, axis=0) - 0.1
+    hi = np.quantile(points, 0.995, axis=0) + 0.1
+    tsdf, weight = tsdf_fuse(depth, K, c2w, lo, hi, voxel, truncation)
+    return tsdf, weight, lo
