@@ -16,6 +16,7 @@ from sparis.mesh.extract import extract_surface, remove_small_components
 from sparis.mesh.topology import submesh
 from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
 from sparis.metrics.mesh import mesh_statistics
+from sparis.metrics.rendered import RenderMetricsConfig, depth_agreement, psnr, render_pixels
 from sparis.metrics.visibility import visible_faces
 from sparis.pipeline.priors import read_priors
 from sparis.priors.build import view_points_world
@@ -121,8 +122,60 @@ def bundle_mesh(bundle: Bundle) -> trimesh.Trimesh:
     )
 
 
-def run_metrics(bundle: Bundle, config: EvalConfig | None = None) -> dict:
-    """Stage ``metrics``: the F-score family against the bundle's GT mesh (if any) and mesh statistics."""
+def rendered_metrics(
+    bundle: Bundle, config: ReconstructionConfig, settings: RenderMetricsConfig | None = None
+) -> dict:
+    """GT-free metrics of the trained model: PSNR on held-out views (else on training views, so named)
+    and the rendered depth's agreement with the triangulated priors (see ``sparis.metrics.rendered``)."""
+    cfg = settings or RenderMetricsConfig()
+    model = load_trained(bundle, config)
+    device = resolve_device(config.train.device)
+    rng = np.random.default_rng(0)
+
+    def t(a: np.ndarray) -> torch.Tensor:
+        return torch.as_tensor(a, dtype=torch.float32, device=device)
+
+    norm_from_world = t(np.linalg.inv(bundle.world_from_normalised))
+
+    def render(view: int, pixels: torch.Tensor, image_id: int) -> dict[str, np.ndarray]:
+        K, c2w = t(bundle.K[view]), t(bundle.c2w[view])
+        return render_pixels(model, K, c2w, norm_from_world, pixels, image_id, cfg.chunk)
+
+    selected = bundle.sampling().selected.tolist()
+    held_out = [v for v in range(bundle.num_views) if v not in selected]
+    kind, views = ("heldout", held_out) if held_out else ("train", selected)
+    views = [views[i] for i in np.linspace(0, len(views) - 1, min(cfg.max_views, len(views))).astype(int)]
+    w, h = bundle.image_size
+    ys, xs = np.mgrid[cfg.stride // 2 : h : cfg.stride, cfg.stride // 2 : w : cfg.stride]
+    grid = t(np.stack([xs.ravel(), ys.ravel()], -1))
+    scores = []
+    for v in views:
+        # held-out views have no trained appearance embedding: the first selected view's stands in
+        out = render(v, grid, v if v in selected else selected[0])
+        scores.append(psnr(out["rgb"], bundle.image(v)[ys, xs].reshape(-1, 3) / 255.0))
+    rendered, prior, weight = [], [], []
+    for p in read_priors(bundle) if bundle.is_complete("priors") else []:
+        if not len(p.depth):
+            continue
+        sel = rng.choice(len(p.depth), min(cfg.priors_per_view, len(p.depth)), replace=False)
+        out = render(p.view, t(p.pixel[sel]), p.view)
+        rendered.append(out["z"])
+        prior.append(p.depth[sel])
+        weight.append(p.certainty[sel] * p.weight[sel])
+    cat = lambda a: np.concatenate(a) if a else np.zeros(0, np.float32)  # noqa: E731
+    agreement = depth_agreement(cat(rendered), cat(prior), cat(weight), cfg.tolerance)
+    return {
+        f"{kind}_psnr": round(float(np.mean(scores)), 3) if scores else None,
+        "psnr_views": views,
+        "prior_depth": agreement,
+    }
+
+
+def run_metrics(
+    bundle: Bundle, config: EvalConfig | None = None, recon: ReconstructionConfig | None = None
+) -> dict:
+    """Stage ``metrics``: mesh statistics, the GT-free rendering metrics when ``recon`` (the training's
+    config) is given, and the F-score family against the bundle's GT mesh if it has one."""
     mesh = bundle_mesh(bundle)
     gt = bundle.gt_mesh()
     if gt is None:
@@ -133,6 +186,8 @@ def run_metrics(bundle: Bundle, config: EvalConfig | None = None) -> dict:
         cams = Cameras(bundle.K[views], bundle.c2w[views], w, h)
         values = evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, config or EvalConfig())
         values["mesh"] = values.pop("pred_mesh")
+    if recon is not None and bundle.is_complete("training"):
+        values["rendering"] = rendered_metrics(bundle, recon)
     with bundle.stage("metrics") as g:
         g.attrs["values"] = values
     return values

@@ -88,7 +88,7 @@ def reconstruct(
         ("priors", lambda: run_priors(bundle, priors)),
         ("training", lambda: run_training(bundle, recon, progress, should_stop)),
         ("mesh", lambda: run_mesh(bundle, recon)),
-        ("metrics", lambda: run_metrics(bundle)),
+        ("metrics", lambda: run_metrics(bundle, recon=recon)),
     ]
     for stage, fn in steps:
         if bundle.is_complete(stage):
