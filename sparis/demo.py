@@ -2,9 +2,10 @@
 624 x 468, seed 7) -> ``sparis serve`` (embedded executor, no external services) -> the Python client
 submits it -> progress per stage -> mesh and metrics printed -> the server is stopped.
 
-The ``fast`` profile with 600 iterations keeps the whole demo under 10 minutes on 2 CPU cores (the
-profile's own 1000 iterations take about 12 minutes of training alone). Writes ``out/demo/room`` (the
-dataset), ``out/demo/server`` (the service's data folder) and ``out/demo/mesh.ply``.
+The ``fast`` profile with 400 rendering iterations (after its warm start) keeps the whole demo well
+under 10 minutes on 2 CPU cores (the profile's own 700 take about 10 minutes of training alone).
+Writes ``out/demo/room`` (the dataset), ``out/demo/server`` (the service's data folder) and
+``out/demo/mesh.ply``.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from pathlib import Path
 
 from sparis_client import Client
 
-OPTIONS = {"profile": "fast", "iterations": 600}
+OPTIONS = {"profile": "fast", "iterations": 400}
 
 
 def _free_port() -> int:

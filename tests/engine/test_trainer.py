@@ -16,6 +16,7 @@ from sparis.models.batch import Key
 from sparis.models.losses import LossConfig, total_loss
 from sparis.pipeline.ingest import run_input
 from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.reconstruct import rendered_metrics, run_training
 from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig
 from sparis.priors.matching import MatcherConfig
@@ -118,7 +119,11 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
     ]
     assert main(args) == 0
     metrics = json.loads(capsys.readouterr().out)
-    assert {"fscore", "accuracy", "completeness", "mesh", "seconds"} <= set(metrics)
+    assert {"fscore", "accuracy", "completeness", "mesh", "seconds", "rendering"} <= set(metrics)
+    # every input view trained (no sampling): the PSNR is a training-view one, and says so
+    rendering = metrics["rendering"]
+    assert "heldout_psnr" not in rendering and 5.0 < rendering["train_psnr"] < 60.0
+    assert rendering["prior_depth"]["count"] > 0 and 0.0 <= rendering["prior_depth"]["within"] <= 1.0
     assert (out / "scene.zarr").exists() and (out / "metrics.json").exists()
     mesh = trimesh.load(out / "mesh.ply")
     assert len(mesh.faces) > 0
@@ -134,3 +139,42 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
         == 0
     )
     assert (out / "mesh.obj").exists()
+
+
+def test_rendered_metrics_use_the_views_sampling_left_out(tiny_dataset, tmp_path):
+    bundle = Bundle.create(tmp_path / "scene.zarr")
+    run_input(bundle, load_dataset(tiny_dataset.root))
+    run_sampling(bundle, SamplingConfig(method="uniform", views=3))
+    config = PriorConfig(matcher=MatcherConfig(backend="sift"))
+    run_matches(bundle, config)
+    run_priors(bundle, config)
+    run_training(bundle, smoke(5))
+    values = rendered_metrics(bundle, smoke(5))
+    held_out = sorted(set(range(bundle.num_views)) - set(bundle.sampling().selected.tolist()))
+    assert values["psnr_views"] == held_out and values["heldout_psnr"] > 0
+    assert "train_psnr" not in values
+
+
+def test_warm_start_runs_once_before_training_and_sets_beta(tiny_bundle):
+    cfg = smoke(6)
+    cfg = dataclasses.replace(cfg, warm_start=dataclasses.replace(cfg.warm_start, iterations=5, points=256))
+    calls = iter(range(100))
+    trainer = Trainer(tiny_bundle, cfg, should_stop=lambda: next(calls) >= 3)
+    with pytest.raises(Cancelled):
+        trainer.run()
+    info = tiny_bundle.group["training"].attrs["warm_start"]
+    assert info["iterations"] == 5 and info["band_voxels"] > 0
+    # beta starts from the warm start's value, not beta_init (0.1), and moved only 3 steps
+    assert trainer.iteration == 3 and abs(float(trainer.model.beta.detach()) - cfg.warm_start.beta) < 0.01
+    # the interrupted run resumes from its checkpoint and does not fit again
+    again = Trainer(tiny_bundle, cfg)
+    again.run()
+    assert again.iteration == 6
+    assert tiny_bundle.group["training"].attrs["warm_start"] == info
+
+
+def test_ablations_without_depth_priors_have_no_warm_start():
+    assert profile("fast").warm_start.iterations > 0
+    assert profile("fast", "no_priors").warm_start.iterations == 0
+    assert profile("fast", "normals").warm_start.iterations == 0
+    assert profile("fast", "depth").warm_start.iterations > 0
