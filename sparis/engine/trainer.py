@@ -14,6 +14,7 @@ import zarr
 
 from sparis.data.bundle import Bundle, read_array, read_attr, write_array
 from sparis.engine.config import ReconstructionConfig
+from sparis.engine.optim import grid_adam
 from sparis.engine.warmstart import fit_targets, warm_start
 from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
@@ -68,13 +69,7 @@ class Trainer:
         self.normals = self._normal_priors()
         self.priors = {p.view: p for p in read_priors(bundle)} if bundle.is_complete("priors") else {}
         self.model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(dev)
-        grid = [p for n, p in self.model.named_parameters() if ".grid." in n]
-        rest = [p for n, p in self.model.named_parameters() if ".grid." not in n]
-        self.optim = torch.optim.Adam(
-            [{"params": rest, "lr": config.train.lr}, {"params": grid, "lr": config.train.lr_grid}],
-            betas=(0.9, 0.99),
-            eps=1e-15,
-        )
+        self.optim = grid_adam(self.model, config.train.lr, config.train.lr_grid)
         self.base_lrs = [config.train.lr, config.train.lr_grid]
         self.iteration = 0
         self.history: list[dict[str, float]] = []
@@ -209,7 +204,7 @@ class Trainer:
             self.bundle.c2w,
             self.width,
             self.height,
-            self.norm_from_world.cpu().numpy().astype(np.float64),
+            np.linalg.inv(self.bundle.world_from_normalised),
             cfg,
         )
         if targets is None:

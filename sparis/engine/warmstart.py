@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from sparis.engine.optim import grid_adam
 from sparis.fields.sdf import SDFField
 from sparis.mesh.fusion import prior_tsdf
 from sparis.priors.build import ViewPriors, view_points_world
@@ -115,13 +116,7 @@ def warm_start(
     sdf: SDFField, targets: FitTargets, config: WarmStartConfig, seed: int = 0
 ) -> dict[str, float]:
     """Fit ``sdf`` to the targets for ``config.iterations`` steps (own Adam); the last losses."""
-    grid = [p for n, p in sdf.named_parameters() if n.startswith("grid.")]
-    rest = [p for n, p in sdf.named_parameters() if not n.startswith("grid.")]
-    optim = torch.optim.Adam(
-        [{"params": rest, "lr": config.lr}, {"params": grid, "lr": config.lr_grid}],
-        betas=(0.9, 0.99),
-        eps=1e-15,
-    )
+    optim = grid_adam(sdf, config.lr, config.lr_grid)
     generator = torch.Generator().manual_seed(seed)
     last: dict[str, float] = {}
     for _ in range(config.iterations):
