@@ -63,8 +63,8 @@ PROFILES: dict[str, ReconstructionConfig] = {
         train=TrainConfig(iterations=150, rays=256, prior_rays=64, checkpoint_every=50, warmup=10),
         mesh=MeshConfig(resolution=64),
     ),
-    # The CPU default: a hash grid and small MLPs, sized for about 10 minutes of training on 2 cores
-    # (0.6 s per iteration measured on the 20-view toy room).
+    # The CPU default: a hash grid and small MLPs, sized for about 11 minutes of training on 2 cores
+    # (warm start ~35 s, then ~0.85 s per iteration measured on the 20-view toy room).
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
         train=TrainConfig(iterations=700, rays=384, prior_rays=96),
