@@ -45,35 +45,44 @@ class HashGrid(nn.Module):
         for s in self.sizes:
             self.offsets.append(self.offsets[-1] + s)
         self.table = nn.Parameter((torch.rand(self.offsets[-1], config.features) * 2 - 1) * config.init_scale)
-        self.corners: torch.Tensor
-        self.register_buffer(
-            "corners", torch.tensor([[i >> 2 & 1, i >> 1 & 1, i & 1] for i in range(8)]), persistent=False
-        )
+        #: levels in use, coarsest first; finer ones output zeros (coarse-to-fine training sets this)
+        self.active_levels = config.levels
+        self.primes: torch.Tensor
+        self.register_buffer("primes", torch.tensor(_PRIMES), persistent=False)
 
     @property
     def out_dim(self) -> int:
         return self.config.levels * self.config.features
 
-    def _index(self, cell: torch.Tensor, level: int) -> torch.Tensor:
+    def _index(self, lo: torch.Tensor, level: int) -> torch.Tensor:
+        """``(N, 3)`` lower cell corners -> ``(N, 8)`` table rows of the cell's corners, corner ``i`` at
+        offset ``(i >> 2 & 1, i >> 1 & 1, i & 1)``."""
         res, size = self.resolutions[level], self.sizes[level]
-        if size == (res + 1) ** 3:  # dense
-            idx = cell[..., 0] * (res + 1) ** 2 + cell[..., 1] * (res + 1) + cell[..., 2]
+        ends = torch.stack([lo, lo + 1], -1)  # (N, 3, 2): per axis, the low and high corner coordinate
+        dense = size == (res + 1) ** 3
+        if dense:
+            ends = ends * torch.tensor([(res + 1) ** 2, res + 1, 1], device=lo.device)[None, :, None]
         else:
-            idx = (cell[..., 0] * _PRIMES[0]) ^ (cell[..., 1] * _PRIMES[1]) ^ (cell[..., 2] * _PRIMES[2])
-            idx = idx % size
-        return idx + self.offsets[level]
+            ends = ends * self.primes[None, :, None]
+        x, y, z = ends[:, 0, :, None, None], ends[:, 1, None, :, None], ends[:, 2, None, None, :]
+        idx = x + y + z if dense else (x ^ y ^ z) % size
+        return idx.reshape(-1, 8) + self.offsets[level]
 
     def forward(self, points: torch.Tensor) -> torch.Tensor:
         # One level at a time: measured faster on CPU than one gather over all levels (smaller tensors).
+        # The 8 corner weights are outer products of per-axis weights, not a prod() over corners: prod's
+        # backward (and its double backward, for the eikonal term) costs several times the forward.
         x = ((points + self.bound) / (2 * self.bound)).clamp(0.0, 1.0)
-        corner = self.corners.bool()[None]
         out = []
         for level, res in enumerate(self.resolutions):
+            if level >= self.active_levels:
+                out.append(x.new_zeros(len(x), self.config.features))
+                continue
             pos = x * res
             base = pos.floor().clamp(max=res - 1)
             frac = pos - base  # (N, 3), differentiable in x
-            cell = base.long()[:, None, :] + self.corners[None]  # (N, 8, 3)
-            w = torch.where(corner, frac[:, None, :], 1 - frac[:, None, :]).prod(-1)  # (N, 8)
-            feats = self.table[self._index(cell, level)]  # (N, 8, F)
-            out.append((w[..., None] * feats).sum(1))
+            w = torch.stack([1 - frac, frac], -1)  # (N, 3, 2)
+            w = (w[:, 0, :, None, None] * w[:, 1, None, :, None] * w[:, 2, None, None, :]).reshape(-1, 8)
+            feats = self.table[self._index(base.long(), level)]  # (N, 8, F)
+            out.append(torch.bmm(w[:, None, :], feats)[:, 0])
         return torch.cat(out, dim=-1)
