@@ -11,11 +11,11 @@ from collections.abc import AsyncIterator
 
 from fastapi import FastAPI
 
-from service import __version__, errors, uploads
+from service import __version__, errors
 from service.routes import jobs, system
 from service.settings import Settings
+from service.storage import StorageError
 from service.store import JobStore
-from service.worker import job_paths
 
 log = logging.getLogger("sparis.service")
 
@@ -34,9 +34,15 @@ def clean_expired(settings: Settings, store: JobStore, now: float | None = None)
     """Delete finished jobs past retention and uploads never committed past their time to live."""
     now = time.time() if now is None else now
     gone = store.expired(now - settings.retention_s, now - settings.upload_ttl_s)
-    for job_id in gone:
+    files = settings.job_files()
+    for job_id in list(gone):
+        try:
+            files.delete(job_id)
+        except StorageError as err:  # kept in the table: the next round tries again
+            log.warning("retention could not delete job %s: %s", job_id, err)
+            gone.remove(job_id)
+            continue
         store.delete(job_id)
-        uploads.remove_tree(job_paths(settings.data_dir, job_id)["root"])
     if gone:
         log.info("retention removed %d jobs", len(gone))
     return gone
@@ -79,6 +85,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     app.state.settings = settings
     app.state.store = store
+    app.state.files = settings.job_files()
     app.state.executor = make_executor(settings, store)
     errors.install(app)
     app.include_router(system.router)

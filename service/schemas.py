@@ -92,6 +92,7 @@ class Info(BaseModel):
     limits: dict[str, float | int]
     device: dict[str, Any]
     auth: bool
+    storage: str = Field(description="where job files live: 'local' (DATA_DIR) or the object store's scheme")
 
 
 class RestartRequest(BaseModel):

@@ -8,6 +8,8 @@ from typing import Literal
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from service.storage import JobFiles
+
 GIB = 1 << 30
 
 
@@ -17,6 +19,15 @@ class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="SPARIS_", env_file=".env", extra="ignore")
 
     data_dir: Path = Field(Path("sparis-data"), description="jobs database, uploads and bundles")
+    storage_url: str | None = Field(
+        None,
+        description="fsspec URL the API and every worker reach (s3://bucket/prefix): uploads, bundles and"
+        " results move through it; default none: DATA_DIR is local or a shared path",
+    )
+    storage_options: dict = Field(
+        default_factory=dict, description="fsspec options of storage_url (s3: endpoint_url, key, secret...)"
+    )
+    storage_sync_s: float = Field(60.0, gt=0, description="a running job pushes its bundle this often")
     host: str = Field("127.0.0.1", description="address to listen on")
     port: int = Field(8000, description="port to listen on")
     access_log: bool = Field(False, description="log every request (uvicorn's access log)")
@@ -63,6 +74,9 @@ class Settings(BaseSettings):
     @property
     def auth_enabled(self) -> bool:
         return bool(self.token_hashes or self.admin_token_hashes)
+
+    def job_files(self) -> JobFiles:
+        return JobFiles(self.data_dir, self.storage_url, self.storage_options)
 
     def resolved_database_url(self) -> str:
         return self.database_url or f"sqlite:///{(self.data_dir / 'jobs.db').resolve()}"

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from service.settings import Settings
+from service.storage import JobFiles, StorageError, Syncer
 from service.store import JobStore
 
 log = logging.getLogger("sparis.worker")
@@ -46,21 +47,33 @@ def job_paths(data_dir: Path, job_id: str) -> dict[str, Path]:
 class JobContext:
     """What a runner sees of its job: paths, options, and the calls that report back."""
 
-    def __init__(self, store: JobStore, job: dict, data_dir: Path, threads: int | None = None):
+    def __init__(
+        self,
+        store: JobStore,
+        job: dict,
+        data_dir: Path,
+        threads: int | None = None,
+        sync: Syncer | None = None,
+    ):
         self.store, self.job_id = store, job["id"]
+        self.sync = sync  #: pushes output/ to the object store (None: no object store)
         self.threads = threads  #: torch threads for the job (None: torch's default)
         self.options: dict[str, Any] = job["options"]
         self.from_stage: str | None = job["from_stage"]
         paths = job_paths(data_dir, self.job_id)
         self.input_dir, self.output_dir = paths["input"], paths["output"]
-        gt = sorted(paths["root"].glob("gt_mesh.*"))
-        self.gt_mesh: Path | None = gt[0] if gt else None
+        self._root = paths["root"]
         self._cancel = bool(job["cancel_requested"])
         self.worker: str | None = job["worker"]
         self._last: dict[str, float] = {}
         self._stop = threading.Event()
         self._beat = threading.Thread(target=self._heartbeat, daemon=True)
         self._beat.start()
+
+    @property
+    def gt_mesh(self) -> Path | None:
+        gt = sorted(self._root.glob("gt_mesh.*"))
+        return gt[0] if gt else None
 
     def _heartbeat(self) -> None:
         while not self._stop.wait(HEARTBEAT_S):
@@ -97,10 +110,25 @@ class JobContext:
         self._last[stage] = now
         row = self.store.progress(self.job_id, stage, fraction, eta_s)
         self._cancel = bool(row and row["cancel_requested"])
+        if self.sync is not None:  # between two steps of the stage: the bundle on disk is consistent
+            self.sync.maybe()
 
     def done(self, stage: str, seconds: float) -> None:
+        if self.sync is not None:  # the finished stage reaches the store before the job table says so
+            self.sync.now()
         self.store.stage_done(self.job_id, stage, seconds)
         self.log(f"stage {stage} finished in {seconds:.1f} s")
+
+
+def fetch_job(files: JobFiles, job_id: str) -> None:
+    """Before a run, with an object store: the job's input and GT mesh (once; they never change after
+    commit) and its output as the store has it (the bundle of earlier attempts, or nothing)."""
+    if not files.remote:
+        return
+    local = files.local(job_id)
+    for part in sorted(files.parts(job_id) | {"output"}):
+        if part == "output" or not (local / part).exists():
+            files.pull(job_id, part)  # output absent from the store: a stale local copy is dropped
 
 
 class Runner(Protocol):
@@ -126,9 +154,13 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
     job = store.get(job_id)
     if job is None or job["status"] != "running":
         return None
-    ctx = JobContext(store, job, settings.data_dir, threads=settings.job_threads)
-    status, error = "failed", None
+    files = settings.job_files()
+    sync = Syncer(files, job_id, settings.storage_sync_s) if files.remote else None
+    ctx = JobContext(store, job, settings.data_dir, threads=settings.job_threads, sync=sync)
+    status, error, fetched = "failed", None, False
     try:
+        fetch_job(files, job_id)  # with the heartbeat running: a large download is not a lost worker
+        fetched = True
         if job["attempts"] > 1:
             ctx.log(f"attempt {job['attempts']}: resuming from the last finished stage")
         load_runner(settings.runner, settings.runner_args).run(ctx)
@@ -138,12 +170,21 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
     except JobFailed as err:
         error = err.error
         ctx.log(f"failed: {err.error['code']}: {err.error['message']}")
+    except StorageError as err:
+        error = {"code": "storage_unavailable", "message": str(err)}
+        ctx.log(f"failed: {err}")
     except Exception as err:
         log.error("job %s failed:\n%s", job_id, traceback.format_exc())
         error = {"code": "internal_error", "message": f"{type(err).__name__}: {err}"}
         ctx.log(f"failed: internal error: {type(err).__name__}: {err}")
     finally:
         ctx.close()
+    if sync is not None and fetched:  # (a failed fetch must not overwrite the store with a stale copy)
+        try:  # results reach the store before the job is marked finished
+            sync.now()
+        except StorageError as err:
+            status, error = "failed", {"code": "storage_unavailable", "message": str(err)}
+            ctx.log(f"failed: {err}")
     store.finish(job_id, status, error)
     ctx.log(f"job {status}")
     return status

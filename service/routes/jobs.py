@@ -29,6 +29,7 @@ from service.schemas import (
     job_dict,
     job_view,
 )
+from service.storage import StorageError
 from service.store import STAGES, STATUSES, TERMINAL, JobStore
 from service.worker import job_paths
 
@@ -128,6 +129,13 @@ async def _commit(request: Request, job: dict) -> dict:
     if gt:
         summary["gt_mesh"] = await run_in_threadpool(uploads.validate_mesh, gt[0])
     summary["bytes"] = _store(request).upload_bytes(job["id"])
+    files = request.app.state.files
+    if files.remote:  # workers read the input from the object store
+        try:
+            for part in ["input", *(g.name for g in gt)]:
+                await run_in_threadpool(files.push, job["id"], part)
+        except StorageError as err:
+            raise ApiError(503, "storage_unavailable", f"{err}; nothing was queued, try again") from None
     if not _store(request).queue(job["id"], summary):
         raise ApiError(409, "wrong_state", "job is no longer uploading")
     _store(request).log(job["id"], f"queued: {summary['views']} views ({summary['format']})")
@@ -338,8 +346,11 @@ def delete(request: Request, caller: Caller, job_id: str) -> Response:
     job = _job(request, caller, job_id)
     if job["status"] in ("running", "queued"):
         raise ApiError(409, "wrong_state", f"job is {job['status']}; cancel it first")
+    try:
+        request.app.state.files.delete(job_id)
+    except StorageError as err:
+        raise ApiError(503, "storage_unavailable", f"{err}; the job is kept, delete again") from None
     _store(request).delete(job_id)
-    uploads.remove_tree(_paths(request, job_id)["root"])
     return Response(status_code=204)
 
 
@@ -347,7 +358,19 @@ def _ready(request: Request, caller: Principal, job_id: str) -> dict[str, Path]:
     job = _job(request, caller, job_id)
     if job["status"] != "succeeded":
         raise ApiError(409, "not_ready", f"job is {job['status']}; results exist once it has succeeded")
-    return _paths(request, job_id)
+    paths = _paths(request, job_id)
+    files = request.app.state.files
+    marker = paths["root"] / ".output-pulled"
+    stamp = f"{job['finished']}"
+    if files.remote and not (marker.exists() and marker.read_text() == stamp):
+        # first result asked for since the job finished: fetch the worker's output from the store
+        try:
+            files.pull(job_id, "output")
+        except StorageError as err:
+            raise ApiError(503, "storage_unavailable", str(err)) from None
+        (paths["root"] / "bundle.zip").unlink(missing_ok=True)
+        marker.write_text(stamp)
+    return paths
 
 
 @router.get(
@@ -380,7 +403,7 @@ def metrics(request: Request, caller: Caller, job_id: str) -> JSONResponse:
 @router.get("/{job_id}/bundle", responses={200: {"content": {"application/zip": {}}}})
 async def bundle(request: Request, caller: Caller, job_id: str) -> FileResponse:
     """The zarr scene bundle as one zip (made on first request, then kept)."""
-    paths = _ready(request, caller, job_id)
+    paths = await run_in_threadpool(_ready, request, caller, job_id)
     target = paths["root"] / "bundle.zip"
     if not target.exists():
         await run_in_threadpool(_zip_tree, paths["output"] / "scene.zarr", target)

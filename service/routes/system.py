@@ -45,6 +45,7 @@ def info(request: Request) -> Info:
         limits=limits,
         device=device,
         auth=settings.auth_enabled,
+        storage=settings.storage_url.split("://", 1)[0] if settings.storage_url else "local",
     )
 
 

@@ -93,20 +93,24 @@ class Bundle:
     # --- opening -----------------------------------------------------------------------------------
 
     @classmethod
-    def create(cls, url: str | Path, overwrite: bool = False) -> Bundle:
-        """Create an empty bundle (refuses to replace an existing one unless ``overwrite``)."""
+    def create(cls, url: str | Path, overwrite: bool = False, storage_options: dict | None = None) -> Bundle:
+        """Create an empty bundle (refuses to replace an existing one unless ``overwrite``).
+        ``storage_options`` go to fsspec for a URL (s3: ``endpoint_url``, ``key``, ``secret``...)."""
         url = str(url)
-        if not overwrite and _exists(url):
+        if not overwrite and _exists(url, storage_options):
             raise BundleError(f"{url}: a bundle already exists (pass overwrite to replace it)")
-        group = zarr.open_group(url, mode="w")
+        group = zarr.open_group(url, mode="w", storage_options=_options(url, storage_options))
         group.attrs.update(
             cast(Any, {"schema_version": SCHEMA_VERSION, "conventions": CONVENTIONS, "stages": {}})
         )
         return cls(group, url)
 
     @classmethod
-    def open(cls, url: str | Path, mode: Literal["r", "r+", "a"] = "r") -> Bundle:
-        """Open an existing bundle: a folder, an fsspec URL, or a ``.zip`` made by :meth:`export_zip`."""
+    def open(
+        cls, url: str | Path, mode: Literal["r", "r+", "a"] = "r", storage_options: dict | None = None
+    ) -> Bundle:
+        """Open an existing bundle: a folder, an fsspec URL (with its ``storage_options``), or a ``.zip``
+        made by :meth:`export_zip`."""
         url = str(url)
         try:
             if url.endswith(".zip"):
@@ -114,7 +118,7 @@ class Bundle:
                     raise BundleError(f"{url}: zip bundles are read-only")
                 group = zarr.open_group(zarr.storage.ZipStore(url, mode="r"), mode="r")
             else:
-                group = zarr.open_group(url, mode=mode)
+                group = zarr.open_group(url, mode=mode, storage_options=_options(url, storage_options))
         except (FileNotFoundError, zarr.errors.GroupNotFoundError, zipfile.BadZipFile) as err:
             raise BundleError(f"{url}: not a scene bundle ({err})") from None
         version = group.attrs.get("schema_version")
@@ -282,8 +286,13 @@ class Bundle:
         return out
 
 
-def _exists(url: str) -> bool:
-    fs, root = fsspec.core.url_to_fs(url)
+def _options(url: str, storage_options: dict | None) -> dict | None:
+    # zarr refuses storage options for a local path
+    return storage_options if storage_options and "://" in url else None
+
+
+def _exists(url: str, storage_options: dict | None = None) -> bool:
+    fs, root = fsspec.core.url_to_fs(url, **(storage_options or {}))
     return bool(fs.exists(root.rstrip("/") + "/zarr.json"))
 
 

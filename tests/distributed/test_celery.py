@@ -4,6 +4,7 @@ Each test uses a database, queue names and key prefix of its own, and removes th
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import signal
@@ -12,6 +13,7 @@ import subprocess
 import sys
 import time
 import uuid
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -35,15 +37,15 @@ def _reachable(url: str, port: int) -> bool:
         return False
 
 
-@pytest.fixture(params=sorted(BROKERS))
-def cluster(request, tmp_path):
-    """Environment for an API and workers on one broker, with a PostgreSQL database of their own."""
+@contextlib.contextmanager
+def make_cluster(kind: str, tmp_path: Path, **extra: str) -> Iterator[Cluster]:
+    """An API and workers on broker ``kind``, with a PostgreSQL database, queues and prefix of their own."""
     psycopg = pytest.importorskip("psycopg", reason="pip install '.[distributed]'")
     pytest.importorskip("celery", reason="pip install '.[distributed]'")
-    broker = BROKERS[request.param]
-    port = 6379 if request.param == "redis" else 5672
+    broker = BROKERS[kind]
+    port = 6379 if kind == "redis" else 5672
     if not _reachable(broker, port):
-        pytest.skip(f"no {request.param} on 127.0.0.1:{port}: start it to run the distributed tests")
+        pytest.skip(f"no {kind} on 127.0.0.1:{port}: start it to run the distributed tests")
     try:
         admin = psycopg.connect(PG_ADMIN, autocommit=True, connect_timeout=3)
     except psycopg.OperationalError:
@@ -61,15 +63,22 @@ def cluster(request, tmp_path):
         "SPARIS_LEASE_S": "6",
         "SPARIS_REDISPATCH_S": "20",
         "SPARIS_JOB_THREADS": "1",
+        **extra,
     }
-    c = Cluster(tmp_path, env)
+    c = Cluster(tmp_path, env, own_disks="SPARIS_STORAGE_URL" in extra)
     try:
         yield c
     finally:
         c.stop()
         admin.execute(f"DROP DATABASE {db} WITH (FORCE)")
         admin.close()
-        _clean_broker(request.param, broker, env)
+        _clean_broker(kind, broker, env)
+
+
+@pytest.fixture(params=sorted(BROKERS))
+def cluster(request, tmp_path):
+    with make_cluster(request.param, tmp_path) as c:
+        yield c
 
 
 def _clean_broker(kind: str, url: str, env: dict) -> None:
@@ -92,14 +101,20 @@ def _clean_broker(kind: str, url: str, env: dict) -> None:
 
 
 class Cluster:
-    def __init__(self, tmp: Path, env: dict):
-        self.tmp, self.env = tmp, env
+    """Processes of one deployment; with ``own_disks`` each has its own DATA_DIR (an object store joins
+    them), else all share one (the shared-path deployment)."""
+
+    def __init__(self, tmp: Path, env: dict, own_disks: bool = False):
+        self.tmp, self.env, self.own_disks = tmp, env, own_disks
         self.data = tmp / "data"
         self.servers: list[Server] = []
         self.workers: list[subprocess.Popen] = []
 
+    def data_dir(self, name: str) -> Path:
+        return self.tmp / f"data-{name}" if self.own_disks else self.data
+
     def api(self, **env: str) -> Server:
-        server = Server(self.data, **self.env, **env).start()
+        server = Server(self.data_dir("api"), **self.env, **env).start()
         self.servers.append(server)
         return server
 
@@ -111,7 +126,7 @@ class Cluster:
             "sparis.cli",
             "worker",
             "--data",
-            str(self.data),
+            str(self.data_dir(name)),
             "--hostname",
             f"{name}@%h",
         ]
