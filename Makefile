@@ -38,6 +38,7 @@ format: setup
 bench: setup
 	$(BIN)/python -m benchmarks.toy_scenes
 	$(BIN)/python -m benchmarks.priors
+	$(BIN)/python -m benchmarks.training
 	$(BIN)/python -m benchmarks.service
 	$(BIN)/python -m benchmarks.reconstruct
 

@@ -45,6 +45,10 @@ class PipelineRunner:
             ctx.store.clear_from_stage(ctx.job_id)
 
         def progress(p: Progress) -> None:
+            if p.phase == "warm_start":  # the stage's fraction counts rendering iterations only
+                if p.iteration == p.total:
+                    ctx.log(f"warm start: {p.total} fitting steps, loss {p.losses.get('total', 0):.4f}")
+                return
             ctx.progress(p.stage, p.iteration / max(p.total, 1), p.eta_s)
             if p.stage == "training" and p.total >= 10 and p.iteration % max(p.total // 10, 1) == 0:
                 ctx.log(f"training {p.iteration}/{p.total} loss {p.losses.get('total', 0):.4f}")

@@ -215,8 +215,9 @@ def _cmd_reconstruct(args: argparse.Namespace) -> int:
         if p.stage != "training" or p.iteration % 25 == 0 or p.iteration == p.total:
             end = "\n" if p.iteration == p.total else ""
             loss = f"  loss {p.losses['total']:.4f}" if "total" in p.losses else ""
+            phase = " (warm start)" if p.phase == "warm_start" else ""
             print(
-                f"\r{p.stage:<9} {p.iteration}/{p.total}{loss}  eta {p.eta_s:5.0f} s",
+                f"\r{p.stage:<9}{phase} {p.iteration}/{p.total}{loss}  eta {p.eta_s:5.0f} s",
                 end=end,
                 file=sys.stderr,
                 flush=True,

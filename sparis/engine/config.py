@@ -23,6 +23,8 @@ class TrainConfig:
     lr_grid: float = 1e-2  #: Adam learning rate of the hash-grid features
     lr_decay: float = 0.1  #: exponential decay to this fraction over training
     warmup: int = 100  #: linear learning-rate warm-up iterations
+    coarse_to_fine: float = 0.0  #: fraction of the iterations over which grid levels switch on (0: all on)
+    start_levels: int = 4  #: grid levels in use at the start (and in the warm start) with coarse_to_fine
     checkpoint_every: int = 250  #: write a checkpoint into the bundle every so many iterations
     seed: int = 0  #: seed of the ray sampling and initialisation
     device: str = "auto"  #: torch device; auto = cuda if available, else cpu
@@ -63,11 +65,12 @@ PROFILES: dict[str, ReconstructionConfig] = {
         train=TrainConfig(iterations=150, rays=256, prior_rays=64, checkpoint_every=50, warmup=10),
         mesh=MeshConfig(resolution=64),
     ),
-    # The CPU default: a hash grid and small MLPs, sized for about 11 minutes of training on 2 cores
-    # (warm start ~35 s, then ~0.85 s per iteration measured on the 20-view toy room).
+    # The CPU default: a hash grid and small MLPs. Coarse-to-fine from 2 grid levels over the first half
+    # (measured on seed 7: F 0.801 -> 0.843, and cheaper: early iterations skip the fine levels); more
+    # iterations did not help (1000: 0.836). About 6 minutes of training on 2 cores.
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
-        train=TrainConfig(iterations=700, rays=384, prior_rays=96),
+        train=TrainConfig(iterations=700, rays=384, prior_rays=96, coarse_to_fine=0.5, start_levels=2),
         warm_start=WarmStartConfig(iterations=300),
     ),
     # The paper's network and schedule, for GPUs: 8x256 MLP on positional encoding, 200k iterations.

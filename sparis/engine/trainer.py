@@ -33,6 +33,7 @@ class Progress:
     total: int
     losses: dict[str, float]
     eta_s: float
+    phase: str = ""  #: within a stage: training has "warm_start" then "render"
 
 
 class Cancelled(Exception):
@@ -146,9 +147,24 @@ class Trainer:
         for group, base in zip(self.optim.param_groups, self.base_lrs, strict=True):
             group["lr"] = base * warm * decay
 
+    def active_levels(self, iteration: int) -> int:
+        """Grid levels in use at ``iteration``: coarse-to-fine adds levels evenly until ``coarse_to_fine``
+        of the schedule, so the coarse levels first fit what the sparse priors and colour agree on."""
+        cfg, levels = self.config.train, self.config.field.grid.levels
+        if cfg.coarse_to_fine <= 0:
+            return levels
+        start = min(cfg.start_levels, levels)
+        ramp = iteration / max(1.0, cfg.coarse_to_fine * cfg.iterations)
+        return min(levels, start + int(ramp * (levels - start + 1)))
+
+    def _use_levels(self, iteration: int) -> None:
+        if self.model.sdf.grid is not None:
+            self.model.sdf.grid.active_levels = self.active_levels(iteration)
+
     def step(self) -> dict[str, float]:
         self.model.train()
         self._set_lr()
+        self._use_levels(self.iteration)
         batch = self.batch()
         out = self.model.render(batch["rays_o"], batch["rays_d"], batch["image_ids"])
         eik = None
@@ -209,7 +225,14 @@ class Trainer:
         )
         if targets is None:
             return
-        losses = warm_start(self.model.sdf, targets, cfg, seed=self.config.train.seed)
+        self._use_levels(0)
+
+        def report(step: int, losses: dict[str, float]) -> None:
+            if self.progress is not None:
+                eta = (time.perf_counter() - began) / step * (cfg.iterations - step)
+                self.progress(Progress("training", step, cfg.iterations, losses, eta, "warm_start"))
+
+        losses = warm_start(self.model.sdf, targets, cfg, self.config.train.seed, report)
         with torch.no_grad():
             self.model.beta_param.fill_(max(cfg.beta - self.config.render.beta_min, 0.0))
         group.attrs["warm_start"] = {
@@ -252,6 +275,7 @@ class Trainer:
                             cfg.iterations,
                             last,
                             rate * (cfg.iterations - self.iteration),
+                            "render",
                         )
                     )
             group.attrs.update({"final_losses": last, "seconds": round(time.perf_counter() - start, 2)})

@@ -9,6 +9,7 @@ asks the SDF to be at least the truncation; unobserved space is left to the init
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -113,16 +114,23 @@ def fit_step(
 
 
 def warm_start(
-    sdf: SDFField, targets: FitTargets, config: WarmStartConfig, seed: int = 0
+    sdf: SDFField,
+    targets: FitTargets,
+    config: WarmStartConfig,
+    seed: int = 0,
+    on_step: Callable[[int, dict[str, float]], None] | None = None,
 ) -> dict[str, float]:
-    """Fit ``sdf`` to the targets for ``config.iterations`` steps (own Adam); the last losses."""
+    """Fit ``sdf`` to the targets for ``config.iterations`` steps (own Adam); the last losses.
+    ``on_step(steps_done, losses)`` is called every 10 steps and after the last."""
     optim = grid_adam(sdf, config.lr, config.lr_grid)
     generator = torch.Generator().manual_seed(seed)
     last: dict[str, float] = {}
-    for _ in range(config.iterations):
+    for step in range(1, config.iterations + 1):
         terms = fit_step(sdf, targets, config, generator)
         optim.zero_grad(set_to_none=True)
         terms["total"].backward()
         optim.step()
         last = {k: float(v.detach()) for k, v in terms.items()}
+        if on_step is not None and (step % 10 == 0 or step == config.iterations):
+            on_step(step, last)
     return last

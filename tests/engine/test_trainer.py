@@ -159,9 +159,13 @@ def test_warm_start_runs_once_before_training_and_sets_beta(tiny_bundle):
     cfg = smoke(6)
     cfg = dataclasses.replace(cfg, warm_start=dataclasses.replace(cfg.warm_start, iterations=5, points=256))
     calls = iter(range(100))
-    trainer = Trainer(tiny_bundle, cfg, should_stop=lambda: next(calls) >= 3)
+    seen = []
+    trainer = Trainer(tiny_bundle, cfg, progress=seen.append, should_stop=lambda: next(calls) >= 3)
     with pytest.raises(Cancelled):
         trainer.run()
+    # the fit reports its own progress (every 10 steps and the last), before any rendering iteration
+    assert [(p.phase, p.iteration, p.total) for p in seen[:1]] == [("warm_start", 5, 5)]
+    assert {p.phase for p in seen[1:]} == {"render"}
     info = tiny_bundle.group["training"].attrs["warm_start"]
     assert info["iterations"] == 5 and info["band_voxels"] > 0
     # beta starts from the warm start's value, not beta_init (0.1), and moved only 3 steps
@@ -178,3 +182,28 @@ def test_ablations_without_depth_priors_have_no_warm_start():
     assert profile("fast", "no_priors").warm_start.iterations == 0
     assert profile("fast", "normals").warm_start.iterations == 0
     assert profile("fast", "depth").warm_start.iterations > 0
+
+
+def test_coarse_to_fine_switches_grid_levels_on_evenly(tiny_bundle):
+    cfg = smoke(100)  # smoke grid: 6 levels
+    cfg = dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, coarse_to_fine=0.5, start_levels=2))
+    trainer = Trainer(tiny_bundle, cfg)
+    # 5 level counts (2..6) over the first 50 iterations: one more every 10
+    assert [trainer.active_levels(i) for i in (0, 9, 10, 25, 39, 40, 49, 50, 99)] == [
+        2,
+        2,
+        3,
+        4,
+        5,
+        6,
+        6,
+        6,
+        6,
+    ]
+    trainer.step()
+    grid = trainer.model.sdf.grid
+    assert grid is not None and grid.active_levels == 2
+    feats = grid(torch.rand(7, 3))
+    assert (feats[:, 2 * grid.config.features :] == 0).all() and (feats[:, :4] != 0).any()
+    plain = Trainer(tiny_bundle, smoke(100))
+    assert plain.active_levels(0) == 6
