@@ -50,7 +50,12 @@ class JobFiles:
         if self.url:
             self._fs, self._root = fsspec.core.url_to_fs(self.url, **(options or {}))
         self._pushed: dict[str, tuple[int, int]] = {}  # local path -> (size, mtime_ns) at its last push
-        self._lock = threading.Lock()
+        self._locks: dict[str, threading.Lock] = {}  # one per job: jobs move files independently
+        self._guard = threading.Lock()
+
+    def _lock(self, job_id: str) -> threading.Lock:
+        with self._guard:
+            return self._locks.setdefault(job_id, threading.Lock())
 
     @property
     def remote(self) -> bool:
@@ -78,7 +83,7 @@ class JobFiles:
         the files uploaded. Remote files of that part that no longer exist locally are deleted."""
         if not self.remote:
             return 0
-        with self._lock:
+        with self._lock(job_id):
             base = self.local(job_id)
             src = base / part
             files = sorted((p for p in src.rglob("*") if p.is_file()), key=lambda p: str(p))
@@ -118,27 +123,47 @@ class JobFiles:
         store has none). The download lands beside it first, so a failure leaves the old copy."""
         if not self.remote:
             return (self.local(job_id) / part).exists()
-        with self._lock:
-            base = self.local(job_id)
-            remote = self._listing(job_id, part)
-            dest = base / part
-            if not remote:
-                _remove(dest)
-                return False
-            tmp = base / f".{part}.{os.getpid()}.{threading.get_ident()}.part"
-            _remove(tmp)
+        with self._lock(job_id):
+            return self._pull(job_id, part)
+
+    def _pull(self, job_id: str, part: str) -> bool:
+        base = self.local(job_id)
+        remote = self._listing(job_id, part)
+        dest = base / part
+        if not remote:
+            _remove(dest)
+            return False
+        tmp = base / f".{part}.{os.getpid()}.{threading.get_ident()}.part"
+        _remove(tmp)
+        try:
             for rel in sorted(remote):
                 target = tmp / Path(rel).relative_to(part) if rel != part else tmp
                 target.parent.mkdir(parents=True, exist_ok=True)
                 self._call(f"download {rel}", self._fs.get_file, self._remote(job_id, rel), str(target))
-            _remove(dest)
-            os.replace(tmp, dest)
-            # what was just pulled is what the store has: a later push need not send it back
-            for path in [dest] if dest.is_file() else dest.rglob("*"):
-                if path.is_file():
-                    stat = path.stat()
-                    self._pushed[str(path)] = (stat.st_size, stat.st_mtime_ns)
-            return True
+        except BaseException:
+            _remove(tmp)
+            raise
+        _remove(dest)
+        os.replace(tmp, dest)
+        # what was just pulled is what the store has: a later push need not send it back
+        for path in [dest] if dest.is_file() else dest.rglob("*"):
+            if path.is_file():
+                stat = path.stat()
+                self._pushed[str(path)] = (stat.st_size, stat.st_mtime_ns)
+        return True
+
+    def results(self, job_id: str, stamp: str) -> None:
+        """Make the local ``output/`` the store's, once per ``stamp`` (the job's finish time): the API's
+        cache of a finished job's results, refreshed when the job finishes again (a restart)."""
+        if not self.remote:
+            return
+        marker = self.local(job_id) / ".output-pulled"
+        with self._lock(job_id):
+            if marker.exists() and marker.read_text() == stamp:
+                return
+            self._pull(job_id, "output")
+            (self.local(job_id) / "bundle.zip").unlink(missing_ok=True)  # made from the old copy
+            marker.write_text(stamp)
 
     def parts(self, job_id: str) -> set[str]:
         """Top-level names the store holds for the job (``input``, ``output``, ``gt_mesh.ply``...)."""
@@ -160,9 +185,10 @@ class JobFiles:
                 self._call("delete the job", self._fs.rm, self._remote(job_id), True)
             except FileNotFoundError:
                 pass
-            with self._lock:
-                prefix = str(self.local(job_id))
+            with self._guard:
+                prefix = str(self.local(job_id)) + os.sep
                 self._pushed = {k: v for k, v in self._pushed.items() if not k.startswith(prefix)}
+                self._locks.pop(job_id, None)
 
 
 class Syncer:

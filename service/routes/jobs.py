@@ -358,19 +358,11 @@ def _ready(request: Request, caller: Principal, job_id: str) -> dict[str, Path]:
     job = _job(request, caller, job_id)
     if job["status"] != "succeeded":
         raise ApiError(409, "not_ready", f"job is {job['status']}; results exist once it has succeeded")
-    paths = _paths(request, job_id)
-    files = request.app.state.files
-    marker = paths["root"] / ".output-pulled"
-    stamp = f"{job['finished']}"
-    if files.remote and not (marker.exists() and marker.read_text() == stamp):
-        # first result asked for since the job finished: fetch the worker's output from the store
-        try:
-            files.pull(job_id, "output")
-        except StorageError as err:
-            raise ApiError(503, "storage_unavailable", str(err)) from None
-        (paths["root"] / "bundle.zip").unlink(missing_ok=True)
-        marker.write_text(stamp)
-    return paths
+    try:  # with an object store: the worker's results, fetched on the first request since it finished
+        request.app.state.files.results(job_id, f"{job['finished']}")
+    except StorageError as err:
+        raise ApiError(503, "storage_unavailable", str(err)) from None
+    return _paths(request, job_id)
 
 
 @router.get(

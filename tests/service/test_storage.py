@@ -58,6 +58,27 @@ def test_pull_of_a_part_the_store_lacks_drops_the_local_copy(tmp_path):
     assert local.push("j1", "output") == 0 and not local.remote
 
 
+def test_results_are_fetched_once_per_finish(tmp_path):
+    url = f"memory://sparis-{uuid.uuid4().hex}"
+    worker = JobFiles(tmp_path / "w", url)
+    out = _job(worker)
+    worker.push("j1", "output")
+    api = JobFiles(tmp_path / "api", url)
+    gets: list[str] = []
+    get = api._fs.get_file
+    api._fs.get_file = lambda src, dst, **kw: (gets.append(src), get(src, dst))
+    api.results("j1", "100.0")
+    assert len(gets) == 4
+    (api.local("j1") / "bundle.zip").write_bytes(b"zip of this copy")
+    api.results("j1", "100.0")  # cached
+    assert len(gets) == 4 and (api.local("j1") / "bundle.zip").exists()
+    (out / "mesh.ply").write_bytes(b"ply again")  # the job ran again and finished later
+    worker.push("j1", "output")
+    api.results("j1", "200.0")
+    assert len(gets) == 8 and not (api.local("j1") / "bundle.zip").exists()
+    assert (api.local("j1") / "output" / "mesh.ply").read_bytes() == b"ply again"
+
+
 def test_unreachable_store_is_a_storage_error(tmp_path):
     options = {"endpoint_url": "http://127.0.0.1:9", "key": "k", "secret": "s"}
     pytest.importorskip("s3fs")
