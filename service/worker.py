@@ -177,14 +177,13 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
         log.error("job %s failed:\n%s", job_id, traceback.format_exc())
         error = {"code": "internal_error", "message": f"{type(err).__name__}: {err}"}
         ctx.log(f"failed: internal error: {type(err).__name__}: {err}")
-    finally:
-        ctx.close()
     if sync is not None and fetched:  # (a failed fetch must not overwrite the store with a stale copy)
-        try:  # results reach the store before the job is marked finished
+        try:  # results reach the store before the job is marked finished, with the heartbeat running
             sync.now()
         except StorageError as err:
             status, error = "failed", {"code": "storage_unavailable", "message": str(err)}
             ctx.log(f"failed: {err}")
+    ctx.close()
     store.finish(job_id, status, error)
     ctx.log(f"job {status}")
     return status
