@@ -159,6 +159,15 @@ def _workers_of(job) -> set[str]:
     return {m.group(1) for line in job.logs() if (m := re.match(r"started on celery:(\S+?):", line))}
 
 
+def wait_for_training(job, fraction: float, timeout_s: float = 180) -> None:
+    """Poll until the job's training stage has reached ``fraction``."""
+    deadline = time.monotonic() + timeout_s
+    while not (job.data["stage"] == "training" and job.data["stage_progress"] >= fraction):
+        assert time.monotonic() < deadline and job.status in ("queued", "running"), job.data
+        time.sleep(0.2)
+        job.refresh()
+
+
 def test_jobs_spread_over_two_workers(cluster, tiny_dataset):
     server = cluster.api(**FAKE)
     cluster.worker("w1", **FAKE)
@@ -178,11 +187,7 @@ def test_kill_9_a_worker_mid_training_resumes_on_the_other(cluster, tiny_dataset
     first = cluster.worker("w1")
     with Client(server.url) as client:
         job = client.submit(tiny_dataset.root, options={"profile": "smoke"})
-        deadline = time.monotonic() + 180
-        while not (job.data["stage"] == "training" and job.data["stage_progress"] >= 0.4):
-            assert time.monotonic() < deadline and job.status in ("queued", "running"), job.data
-            time.sleep(0.2)
-            job.refresh()
+        wait_for_training(job, 0.4)
         cluster.worker("w2")
         first.send_signal(signal.SIGKILL)  # the job's process sees its parent die and exits too
         done = job.wait(timeout_s=240, check=False)

@@ -8,12 +8,11 @@ import json
 import re
 import signal
 import socket
-import time
 
 import fsspec
 
 from sparis_client import Client
-from tests.distributed.test_celery import _workers_of, make_cluster
+from tests.distributed.test_celery import _workers_of, make_cluster, wait_for_training
 
 
 def test_kill_9_mid_training_resumes_from_the_store_on_a_worker_with_an_empty_disk(
@@ -27,11 +26,7 @@ def test_kill_9_mid_training_resumes_from_the_store_on_a_worker_with_an_empty_di
         first = cluster.worker("w1")
         with Client(server.url) as client:
             job = client.submit(tiny_dataset.root, options={"profile": "smoke"})
-            deadline = time.monotonic() + 180
-            while not (job.data["stage"] == "training" and job.data["stage_progress"] >= 0.5):
-                assert time.monotonic() < deadline and job.status in ("queued", "running"), job.data
-                time.sleep(0.2)
-                job.refresh()
+            wait_for_training(job, 0.5)
             cluster.worker("w2")
             first.send_signal(signal.SIGKILL)
             done = job.wait(timeout_s=240, check=False)
