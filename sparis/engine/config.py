@@ -10,6 +10,7 @@ from sparis.fields.encoding import GridConfig
 from sparis.fields.sdf import FieldConfig
 from sparis.models.losses import LossConfig
 from sparis.models.surface import RenderConfig
+from sparis.priors.planes import PlaneConfig
 
 
 @dataclass(frozen=True)
@@ -19,6 +20,7 @@ class TrainConfig:
     iterations: int = 2000  #: training iterations
     rays: int = 512  #: colour rays per iteration (one reference view)
     prior_rays: int = 256  #: prior rays per iteration (each with its matched source ray)
+    plane_rays: int = 0  #: plane-prior rays per iteration (used when loss.plane > 0)
     lr: float = 5e-4  #: Adam learning rate of the MLPs (paper)
     lr_grid: float = 1e-2  #: Adam learning rate of the hash-grid features
     lr_decay: float = 0.1  #: exponential decay to this fraction over training
@@ -49,6 +51,7 @@ class ReconstructionConfig:
     loss: LossConfig = dataclasses.field(default_factory=LossConfig)  #: loss weights and variants
     train: TrainConfig = dataclasses.field(default_factory=TrainConfig)  #: schedule
     warm_start: WarmStartConfig = dataclasses.field(default_factory=WarmStartConfig)  #: fit to priors first
+    planes: PlaneConfig = dataclasses.field(default_factory=PlaneConfig)  #: plane priors (with loss.plane)
     mesh: MeshConfig = dataclasses.field(default_factory=MeshConfig)  #: extraction
 
 
@@ -87,10 +90,10 @@ PROFILES: dict[str, ReconstructionConfig] = {
 #: The paper's Table 3 rows as configs over a profile (normals need normal priors in the input). The
 #: "without angular filter" row is a priors config: ``PriorConfig(use_angular_filter=False)``.
 ABLATIONS: dict[str, dict[str, float | bool]] = {
-    "no_priors": {"depth": 0.0, "reprojection": 0.0, "normal": 0.0},
-    "normals": {"depth": 0.0, "reprojection": 0.0},
-    "depth": {"reprojection": 0.0, "normal": 0.0},
-    "reprojection": {"depth": 0.0, "normal": 0.0},
+    "no_priors": {"depth": 0.0, "reprojection": 0.0, "normal": 0.0, "plane": 0.0},
+    "normals": {"depth": 0.0, "reprojection": 0.0, "plane": 0.0},
+    "depth": {"reprojection": 0.0, "normal": 0.0, "plane": 0.0},
+    "reprojection": {"depth": 0.0, "normal": 0.0, "plane": 0.0},
     "all": {},
     "no_epipolar_weight": {"use_epipolar_weight": False},
 }

@@ -6,7 +6,7 @@ from __future__ import annotations
 import io
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import torch
@@ -18,10 +18,13 @@ from sparis.engine.optim import grid_adam
 from sparis.engine.warmstart import fit_targets, warm_start
 from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
+from sparis.mesh.fusion import splat_depths
 from sparis.models.batch import Key
 from sparis.models.losses import total_loss
 from sparis.models.surface import SurfaceModel
 from sparis.pipeline.priors import read_priors
+from sparis.priors.build import ViewPriors
+from sparis.priors.planes import PlanePriors, drop_free_space_regions, plane_priors
 
 
 @dataclass
@@ -67,23 +70,28 @@ class Trainer:
         self.c2w = torch.as_tensor(bundle.c2w, dtype=torch.float32, device=dev)
         self.width, self.height = bundle.image_size
         self.images = {v: torch.as_tensor(bundle.image(v), device=dev).float().div(255.0) for v in self.views}
-        self.normals = self._normal_priors()
+        camera_normals = self._normal_maps()
+        self.normals = self._world_normals(camera_normals)
         self.priors = {p.view: p for p in read_priors(bundle)} if bundle.is_complete("priors") else {}
+        self.planes = self._plane_priors(camera_normals)
         self.model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(dev)
         self.optim = grid_adam(self.model, config.train.lr, config.train.lr_grid)
         self.base_lrs = [config.train.lr, config.train.lr_grid]
         self.iteration = 0
         self.history: list[dict[str, float]] = []
 
-    def _normal_priors(self) -> dict[int, torch.Tensor] | None:
-        """Camera-frame normal maps (input maps, else ONNX estimates) rotated into the world frame."""
-        maps: dict[int, np.ndarray] = {}
+    def _normal_maps(self) -> dict[int, np.ndarray]:
+        """Camera-frame normal maps: the input's, else the priors stage's ONNX estimates."""
         if self.bundle.has_extra("normals"):
-            maps = {v: self.bundle.extra("normals", v) for v in self.views}  # type: ignore[misc]
-        elif self.bundle.is_complete("priors") and "normals" in self.bundle.require("priors"):
+            return {v: self.bundle.extra("normals", v) for v in self.views}  # type: ignore[misc]
+        if self.bundle.is_complete("priors") and "normals" in self.bundle.require("priors"):
             g = self.bundle.require("priors")
             est = read_array(g, "normals")
-            maps = {int(v): est[i].astype(np.float32) for i, v in enumerate(read_attr(g, "normal_views"))}
+            return {int(v): est[i].astype(np.float32) for i, v in enumerate(read_attr(g, "normal_views"))}
+        return {}
+
+    def _world_normals(self, maps: dict[int, np.ndarray]) -> dict[int, torch.Tensor] | None:
+        """The normal maps rotated into the world frame."""
         if not maps:
             return None
         out = {}
@@ -91,6 +99,35 @@ class Trainer:
             rot = self.c2w[v, :3, :3]
             out[v] = torch.as_tensor(n, dtype=torch.float32, device=self.device) @ rot.T
         return out
+
+    def _plane_priors(self, maps: dict[int, np.ndarray]) -> dict[int, PlanePriors]:
+        """Plane priors of the views with a normal map and triangulated priors (when the loss uses them)."""
+        if self.config.loss.plane <= 0 or self.config.train.plane_rays <= 0:
+            return {}
+        out = {}
+        for v, pri in self.priors.items():
+            if v in maps and len(pri.depth):
+                planes = plane_priors(
+                    self.bundle.image(v),
+                    maps[v],
+                    self.bundle.K[v],
+                    pri.pixel,
+                    pri.depth,
+                    pri.certainty,
+                    self.config.planes,
+                )
+                if len(planes.depth):
+                    out[v] = planes
+        # what each view saw: its triangulated priors and its plane cells (stride-wide squares)
+        seen = np.full((self.bundle.num_views, self.height, self.width), np.nan, np.float32)
+        for v, pri in self.priors.items():
+            seen[v] = splat_depths(pri.pixel, pri.depth, self.width, self.height, radius=2)
+            if v in out:
+                cells = splat_depths(
+                    out[v].pixel, out[v].depth, self.width, self.height, self.config.planes.stride // 2
+                )
+                seen[v] = np.where(np.isfinite(seen[v]), seen[v], cells)
+        return drop_free_space_regions(out, self.bundle.K, self.bundle.c2w, seen, self.config.planes)
 
     # --- batches -----------------------------------------------------------------------------------
 
@@ -134,6 +171,17 @@ class Trainer:
                 torch.full((cfg.prior_rays,), view, device=self.device),
                 torch.full((cfg.prior_rays,), src, device=self.device),
             ]
+        plane = self.planes.get(view)
+        if plane is not None and cfg.plane_rays > 0:
+            sel = self.rng.integers(0, len(plane.depth), cfg.plane_rays)
+            px = torch.as_tensor(plane.pixel[sel], device=self.device)
+            o_q, d_q = self._rays(view, px)
+            z_q = torch.as_tensor(plane.depth[sel], device=self.device)
+            batch[Key.PLANE_DEPTH] = z_q / (d_q @ self.c2w[view, :3, 2]) * self.scale
+            batch[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
+            origins.append(o_q)
+            dirs.append(d_q)
+            ids.append(torch.full((cfg.plane_rays,), view, device=self.device))
         batch["rays_o"], batch["rays_d"] = torch.cat(origins), torch.cat(dirs)
         batch["image_ids"] = torch.cat(ids).long()
         return batch
@@ -211,11 +259,25 @@ class Trainer:
         write_array(group, "checkpoint", np.frombuffer(self.state(), dtype=np.uint8))
         group.attrs.update({"iteration": self.iteration, "history": self.history[-400:]})
 
+    def _fusion_priors(self) -> list[ViewPriors]:
+        """The triangulated priors, each view's plane priors appended (pixels and depths), for fusion."""
+        out = []
+        for v, pri in self.priors.items():
+            plane = self.planes.get(v)
+            if plane is not None:
+                pri = replace(
+                    pri,
+                    pixel=np.concatenate([pri.pixel, plane.pixel]),
+                    depth=np.concatenate([pri.depth, plane.depth]),
+                )
+            out.append(pri)
+        return out
+
     def _warm_start(self, group) -> None:
         began = time.perf_counter()
         cfg = self.config.warm_start
         targets = fit_targets(
-            list(self.priors.values()),
+            self._fusion_priors(),
             self.bundle.K,
             self.bundle.c2w,
             self.width,

@@ -20,3 +20,5 @@ class Key(StrEnum):
     C2W_REF = "c2w_ref"  #: (4, 4) world frame
     C2W_SRC = "c2w_src"  #: (4, 4) world frame
     NORMAL = "normal"  #: (N, 3) prior normals of the colour rays, world frame
+    PLANE_DEPTH = "plane_depth"  #: (Q,) plane-prior ray depth of the plane rays (after the prior rays)
+    PLANE_CERTAINTY = "plane_certainty"  #: (Q,)

@@ -21,6 +21,7 @@ class LossConfig:
     reprojection: float = 0.01  #: lambda_2, cross-view reprojection (Eq. 8 / 13)
     normal: float = 0.05  #: lambda_3, monocular normal (Eq. 15)
     eikonal: float = 0.05  #: lambda_4, eikonal
+    plane: float = 0.0  #: beyond the paper: relative depth to the plane priors (sparis.priors.planes)
     depth_both_rays: bool = True  #: authors' code: depth loss on the reference and the source ray
     reprojection_both_ways: bool = True  #: authors' code: reprojection in both directions
     reprojection_l2: bool = True  #: authors' code: L2 pixel distance (paper: L1)
@@ -108,6 +109,13 @@ def total_loss(
                     config.reprojection_l2,
                 )
             terms["reprojection"] = config.reprojection * loss
+    if config.plane > 0 and Key.PLANE_DEPTH in batch and len(batch[Key.PLANE_DEPTH]):
+        Q = len(batch[Key.PLANE_DEPTH])
+        start = n + 2 * len(batch.get(Key.PRIOR_DEPTH, ()))
+        d_plane = out["depth"][start : start + Q]
+        terms["plane"] = config.plane * relative_depth_loss(
+            d_plane, batch[Key.PLANE_DEPTH], batch[Key.PLANE_CERTAINTY]
+        )
     if config.normal > 0 and Key.NORMAL in batch:
         terms["normal"] = config.normal * normal_loss(out["normal"][:n], batch[Key.NORMAL])
     if config.eikonal > 0:

@@ -207,3 +207,35 @@ def test_coarse_to_fine_switches_grid_levels_on_evenly(tiny_bundle):
     assert (feats[:, 2 * grid.config.features :] == 0).all() and (feats[:, :4] != 0).any()
     plain = Trainer(tiny_bundle, smoke(100))
     assert plain.active_levels(0) == 6
+
+
+def test_plane_priors_enter_the_batch_and_the_loss_only_when_weighted(tiny_bundle):
+    assert Trainer(tiny_bundle, smoke(5)).planes == {}  # loss.plane = 0 (the default): none built
+    cfg = smoke(5)
+    cfg = dataclasses.replace(
+        cfg,
+        loss=dataclasses.replace(cfg.loss, plane=0.05),
+        train=dataclasses.replace(cfg.train, plane_rays=16),
+        planes=dataclasses.replace(cfg.planes, stride=2, min_cells=8, min_priors=3),
+    )
+    trainer = Trainer(tiny_bundle, cfg)
+    # SIFT finds two matches per 32 x 32 view: stand in denser priors at the GT depth of a pixel grid
+    ys, xs = np.mgrid[3:32:6, 3:32:6]
+    pixel = np.stack([xs.ravel(), ys.ravel()], -1).astype(np.float32)
+    for v, pri in trainer.priors.items():
+        depth = tiny_bundle.extra("depth", v)[ys.ravel(), xs.ravel()].astype(np.float32)
+        ones = np.ones(len(depth), np.float32)
+        trainer.priors[v] = dataclasses.replace(
+            pri, pixel=pixel, pixel_src=pixel, depth=depth, depth_src=depth, certainty=ones, weight=ones
+        )
+    trainer.planes = trainer._plane_priors(trainer._normal_maps())
+    assert trainer.planes, "the tiny scene's walls give planes"
+    view = next(iter(trainer.planes))
+    got = trainer.planes[view]
+    gt = tiny_bundle.extra("depth", view)[got.pixel[:, 1].astype(int), got.pixel[:, 0].astype(int)]
+    assert np.median(np.abs(got.depth - gt) / gt) < 0.02
+    trainer.views = [view]
+    batch = trainer.batch()
+    assert batch[Key.PLANE_DEPTH].shape == (16,) and (batch[Key.PLANE_DEPTH] > 0).all()
+    assert len(batch["rays_o"]) == cfg.train.rays + 2 * cfg.train.prior_rays + 16
+    assert "plane" in trainer.step()

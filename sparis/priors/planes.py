@@ -1,0 +1,248 @@
+"""Plane priors (beyond the paper): spread the sparse triangulated depths over textureless planes.
+
+Matches are rare on painted walls, so the depth and reprojection losses leave them to colour alone and
+they drift. A normal map (input or estimated) shows where the image is one plane: grid cells whose
+normals and colours agree with their neighbours join one region. A region holding enough triangulated
+priors that agree on one plane (normal from the map, offset the median of the priors) gets a depth at
+every cell by intersecting the cell's ray with that plane. Regions whose priors disagree (two parallel
+surfaces at different depths) get nothing. All in one view's camera frame (OpenCV axes, metres).
+
+A region can still span two parallel surfaces of one colour with priors on only one of them; its plane
+then floats in front of the other. Such planes cross space other views saw through to their own priors:
+:func:`drop_free_space_regions` removes regions with points there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+from sparis.geometry.camera import pixels_to_camera_directions, project
+
+
+@dataclass(frozen=True)
+class PlaneConfig:
+    """How plane priors are grown (angles in degrees, colours in [0, 1])."""
+
+    stride: int = 8  #: grid cell size in pixels
+    max_angle_deg: float = 4.0  #: neighbouring cells join when their normals differ by less
+    max_colour: float = 0.06  #: ... and their mean colours differ by less (mean absolute, per channel)
+    min_cells: int = 40  #: smaller regions are ignored
+    min_priors: int = 4  #: a region needs this many triangulated priors on its plane
+    inlier_rel: float = 0.03  #: a prior is on the plane within this fraction of its depth
+    min_inlier_fraction: float = 0.6  #: of the region's priors, else the region is not one plane
+    min_cos: float = 0.2  #: skip cells whose ray grazes the plane (|cos| below this)
+    certainty: float = 0.5  #: plane priors get this times the median certainty of their inliers
+    free_margin: float = 0.05  #: a point this fraction nearer than another view's prior is in free space
+    max_free_fraction: float = 0.05  #: regions with more of their checked points in free space are dropped
+
+
+@dataclass
+class PlanePriors:
+    """Depths one view's plane regions give its grid cells."""
+
+    pixel: np.ndarray  #: (Q, 2) float32 cell-centre pixels
+    depth: np.ndarray  #: (Q,) float32 z-depth, metres
+    certainty: np.ndarray  #: (Q,) float32
+    region: np.ndarray  #: (Q,) int64 the region (plane) of each point
+    regions: int  #: planes accepted
+
+    def subset(self, keep: np.ndarray) -> PlanePriors:
+        region = self.region[keep]
+        return PlanePriors(
+            self.pixel[keep], self.depth[keep], self.certainty[keep], region, len(np.unique(region))
+        )
+
+
+def cell_grid(image: np.ndarray, normals: np.ndarray, stride: int) -> tuple[np.ndarray, np.ndarray]:
+    """Block means of an ``(H, W, 3)`` image (0-255 or 0-1) and ``(H, W, 3)`` unit normal map over
+    ``stride`` x ``stride`` cells -> colours ``(h, w, 3)`` in [0, 1] and unit normals ``(h, w, 3)``
+    (zero where the map has no normal)."""
+    h, w = image.shape[0] // stride, image.shape[1] // stride
+
+    def blocks(a: np.ndarray) -> np.ndarray:
+        a = a[: h * stride, : w * stride].astype(np.float64)
+        return a.reshape(h, stride, w, stride, 3).mean(axis=(1, 3))
+
+    colour = blocks(image) / (255.0 if image.dtype == np.uint8 else 1.0)
+    n = blocks(normals)
+    norm = np.linalg.norm(n, axis=-1, keepdims=True)
+    return colour, np.where(norm > 0.5, n / np.maximum(norm, 1e-9), 0.0)
+
+
+def plane_regions(colour: np.ndarray, normals: np.ndarray, config: PlaneConfig) -> np.ndarray:
+    """Label ``(h, w)`` cells: 4-connected cells with agreeing normals and colours share a label; cells
+    in regions smaller than ``min_cells`` (and cells without a normal) get -1."""
+    h, w = colour.shape[:2]
+    ids = np.arange(h * w).reshape(h, w)
+    cos_min = np.cos(np.deg2rad(config.max_angle_deg))
+    valid = np.linalg.norm(normals, axis=-1) > 0.5
+    rows, cols = [], []
+    for a, b in (
+        ((slice(None), slice(0, -1)), (slice(None), slice(1, None))),
+        ((slice(0, -1),), (slice(1, None),)),
+    ):
+        same = (normals[a] * normals[b]).sum(-1) > cos_min
+        same &= np.abs(colour[a] - colour[b]).mean(-1) < config.max_colour
+        same &= valid[a] & valid[b]
+        rows.append(ids[a][same])
+        cols.append(ids[b][same])
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    graph = coo_matrix((np.ones(len(r)), (r, c)), shape=(h * w, h * w))
+    _, labels = connected_components(graph, directed=False)
+    counts = np.bincount(labels)
+    labels = np.where((counts[labels] >= config.min_cells) & valid.ravel(), labels, -1)
+    return labels.reshape(h, w)
+
+
+def plane_priors(
+    image: np.ndarray,
+    normals: np.ndarray,
+    K: np.ndarray,
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    certainty: np.ndarray,
+    config: PlaneConfig = PlaneConfig(),
+) -> PlanePriors:
+    """Plane priors of one view.
+
+    Args:
+        image: ``(H, W, 3)`` colours; normals: ``(H, W, 3)`` unit normals, camera frame.
+        K: ``(3, 3)``; pixel ``(N, 2)``, depth ``(N,)`` (z, metres), certainty ``(N,)``: the view's
+            triangulated priors.
+    """
+    s = config.stride
+    colour, cell_n = cell_grid(image, normals, s)
+    labels = plane_regions(colour, cell_n, config)
+    h, w = labels.shape
+    Kt = torch.as_tensor(K, dtype=torch.float64)
+    empty = PlanePriors(
+        np.zeros((0, 2), np.float32),
+        np.zeros(0, np.float32),
+        np.zeros(0, np.float32),
+        np.zeros(0, np.int64),
+        0,
+    )
+    if len(depth) == 0 or (labels < 0).all():
+        return empty
+    cu, cv = (
+        np.clip((pixel[:, 0] // s).astype(int), 0, w - 1),
+        np.clip((pixel[:, 1] // s).astype(int), 0, h - 1),
+    )
+    inside = (pixel[:, 0] < w * s) & (pixel[:, 1] < h * s) & (pixel >= 0).all(-1)
+    # priors in cells on a region's border may lie on the neighbouring surface: only interior cells count
+    pad = np.pad(labels, 1, mode="edge")
+    interior = (
+        (pad[:-2, 1:-1] == labels)
+        & (pad[2:, 1:-1] == labels)
+        & (pad[1:-1, :-2] == labels)
+        & (pad[1:-1, 2:] == labels)
+    )
+    prior_label = np.where(inside & interior[cv, cu], labels[cv, cu], -1)
+    rays = pixels_to_camera_directions(Kt, torch.as_tensor(pixel, dtype=torch.float64)).numpy()
+    points = rays * depth[:, None]  # z-depth lifts the z = 1 direction
+    ys, xs = np.mgrid[0:h, 0:w]
+    centres = np.stack([xs * s + (s - 1) / 2, ys * s + (s - 1) / 2], -1).reshape(-1, 2)
+    cell_rays = pixels_to_camera_directions(Kt, torch.as_tensor(centres, dtype=torch.float64)).numpy()
+    out_px, out_z, out_c, out_r, regions = [], [], [], [], 0
+    flat_labels, flat_n = labels.ravel(), cell_n.reshape(-1, 3)
+    for label in np.unique(prior_label[prior_label >= 0]):
+        on = prior_label == label
+        if on.sum() < config.min_priors:
+            continue
+        cells = flat_labels == label
+        n = flat_n[cells].mean(0)
+        n /= np.linalg.norm(n)
+        offsets = points[on] @ n  # the plane is n . X = offset
+        offset = np.median(offsets)
+        inlier = np.abs(offsets - offset) < config.inlier_rel * depth[on]
+        if inlier.sum() < config.min_priors or inlier.mean() < config.min_inlier_fraction:
+            continue
+        offset = np.median(offsets[inlier])
+        r = cell_rays[cells]
+        cos = (r @ n) / np.linalg.norm(r, axis=-1)
+        z = offset / np.where(np.abs(cos) > 1e-9, r @ n, 1e-9)
+        ok = (np.abs(cos) >= config.min_cos) & (z > 0)
+        if not ok.any():
+            continue
+        regions += 1
+        out_px.append(centres[cells][ok])
+        out_z.append(z[ok])
+        out_c.append(np.full(ok.sum(), config.certainty * np.median(certainty[on][inlier])))
+        out_r.append(np.full(ok.sum(), label, np.int64))
+    if not out_px:
+        return empty
+    f32 = lambda parts: np.concatenate(parts).astype(np.float32)  # noqa: E731
+    return PlanePriors(f32(out_px), f32(out_z), f32(out_c), np.concatenate(out_r), regions)
+
+
+def in_free_space(
+    points: np.ndarray, K: np.ndarray, c2w: np.ndarray, depth_maps: np.ndarray, margin: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Which world points lie where some view saw past them to a prior.
+
+    Args:
+        points: ``(Q, 3)`` world, metres; K ``(V, 3, 3)``, c2w ``(V, 4, 4)``; depth_maps ``(V, H, W)``
+            z-depth, NaN where the view has no prior.
+        margin: a point counts as free when nearer than ``(1 - margin)`` times the view's depth there.
+    Returns:
+        ``free (Q,)`` bool and ``checked (Q,)`` bool (some view has a prior depth where the point projects).
+    """
+    free = np.zeros(len(points), bool)
+    checked = np.zeros(len(points), bool)
+    h, w = depth_maps.shape[1:]
+    X = torch.as_tensor(points, dtype=torch.float64)
+    for v in range(len(K)):
+        uv_t, z_t = project(
+            torch.as_tensor(K[v], dtype=torch.float64), torch.as_tensor(c2w[v], dtype=torch.float64), X
+        )
+        z = z_t.numpy()
+        uv = np.nan_to_num(uv_t.numpy(), nan=-1.0, posinf=-1.0, neginf=-1.0)
+        uv[z <= 0] = -1.0  # behind the camera: no pixel
+        u = np.round(np.clip(uv[:, 0], -1, w)).astype(int)
+        r = np.round(np.clip(uv[:, 1], -1, h)).astype(int)
+        ok = (z > 0) & (u >= 0) & (u < w) & (r >= 0) & (r < h)
+        seen = np.full(len(points), np.nan)
+        seen[ok] = depth_maps[v][r[ok], u[ok]]
+        known = np.isfinite(seen)
+        checked |= known
+        free[known] |= z[known] < (1 - margin) * seen[known]
+    return free, checked
+
+
+def drop_free_space_regions(
+    planes: dict[int, PlanePriors],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    depth_maps: np.ndarray,
+    config: PlaneConfig = PlaneConfig(),
+) -> dict[int, PlanePriors]:
+    """Drop each view's regions whose checked points lie in free space more often than
+    ``max_free_fraction``, and the free points of the rest.
+
+    Args:
+        planes: view -> its plane priors; K, c2w, depth_maps: all views, indexed by view (see
+            :func:`in_free_space`).
+    """
+    out = {}
+    for v, pl in planes.items():
+        if not len(pl.depth):
+            continue
+        rays = pixels_to_camera_directions(
+            torch.as_tensor(K[v], dtype=torch.float64), torch.as_tensor(pl.pixel, dtype=torch.float64)
+        ).numpy()
+        cam = rays * pl.depth[:, None]
+        world = cam @ c2w[v][:3, :3].T + c2w[v][:3, 3]
+        free, checked = in_free_space(world, K, c2w, depth_maps, config.free_margin)
+        keep = ~free
+        for label in np.unique(pl.region):
+            m = pl.region == label
+            if free[m].sum() > config.max_free_fraction * max(1, checked[m].sum()):
+                keep &= ~m
+        if keep.any():
+            out[v] = pl.subset(keep)
+    return out

@@ -1,0 +1,144 @@
+"""Plane priors: regions from normal and colour maps, planes from the priors on them, depths by hand."""
+
+import numpy as np
+
+from sparis.priors.planes import (
+    PlaneConfig,
+    cell_grid,
+    drop_free_space_regions,
+    in_free_space,
+    plane_priors,
+    plane_regions,
+)
+
+H, W = 64, 96
+K = np.array([[50.0, 0, 48], [0, 50.0, 32], [0, 0, 1]])
+CFG = PlaneConfig(stride=8, min_cells=10, min_priors=3)
+
+
+def _maps(normal, colour=0.5):
+    image = np.full((H, W, 3), colour, np.float32)
+    normals = np.broadcast_to(np.asarray(normal, np.float32), (H, W, 3)).copy()
+    return image, normals
+
+
+def _ray(px):
+    return np.array([(px[0] - K[0, 2]) / K[0, 0], (px[1] - K[1, 2]) / K[1, 1], 1.0])
+
+
+def _priors_on(n, offset, pixels):
+    """Priors at ``pixels`` on the plane n . X = offset: z = offset / (n . K^-1 [u, v, 1])."""
+    pixels = np.asarray(pixels, np.float32)
+    z = np.array([offset / (n @ _ray(p)) for p in pixels], np.float32)
+    return pixels, z, np.ones(len(z), np.float32)
+
+
+def test_cell_grid_block_means():
+    image = np.zeros((16, 16, 3), np.uint8)
+    image[:8, :8] = 255
+    normals = np.zeros((16, 16, 3))
+    normals[..., 2] = -2.0  # not unit: the cell normal is normalised
+    colour, n = cell_grid(image, normals, 8)
+    assert colour.shape == (2, 2, 3)
+    np.testing.assert_allclose(colour[0, 0], 1.0)
+    np.testing.assert_allclose(colour[1, 1], 0.0)
+    np.testing.assert_allclose(n[..., 2], -1.0)
+
+
+def test_fronto_parallel_wall_gets_its_depth_everywhere():
+    image, normals = _maps([0, 0, -1])
+    pixel, z, c = _priors_on(np.array([0, 0, -1.0]), -2.0, [[10, 10], [50, 30], [80, 50], [30, 40]])
+    out = plane_priors(image, normals, K, pixel, z, c, CFG)
+    assert out.regions == 1
+    assert len(out.depth) == (H // 8) * (W // 8)
+    np.testing.assert_allclose(out.depth, 2.0, rtol=1e-6)
+    np.testing.assert_allclose(out.certainty, CFG.certainty)
+
+
+def test_tilted_plane_depth_by_hand():
+    n = np.array([0.6, 0.0, -0.8])  # unit; the plane 0.6 x - 0.8 z = -2
+    image, normals = _maps(n)
+    pixel, z, c = _priors_on(n, -2.0, [[12, 12], [60, 20], [84, 52], [20, 50]])
+    out = plane_priors(image, normals, K, pixel, z, c, CFG)
+    # the cell at pixel (3.5, 3.5): x = -44.5 / 50 z, so z (-0.534 - 0.8) = -2
+    first = np.flatnonzero((out.pixel == [3.5, 3.5]).all(-1))
+    assert len(first) == 1
+    np.testing.assert_allclose(out.depth[first[0]], -2.0 / (0.6 * -44.5 / 50 - 0.8), rtol=1e-5)
+    for px, depth in zip(out.pixel, out.depth, strict=True):
+        np.testing.assert_allclose(n @ (_ray(px) * depth), -2.0, rtol=1e-5)
+
+
+def test_priors_that_disagree_give_no_plane():
+    image, normals = _maps([0, 0, -1])
+    n = np.array([0, 0, -1.0])
+    near = _priors_on(n, -2.0, [[10, 10], [50, 30], [80, 50]])
+    far = _priors_on(n, -3.0, [[20, 10], [60, 30], [70, 50]])
+    pixel, z, c = (np.concatenate(a) for a in zip(near, far, strict=True))
+    out = plane_priors(image, normals, K, pixel, z, c, CFG)
+    assert out.regions == 0 and len(out.depth) == 0
+
+
+def test_colour_edge_splits_regions_and_only_the_supported_one_grows():
+    image, normals = _maps([0, 0, -1], colour=0.2)
+    image[:, W // 2 :] = 0.8
+    labels = plane_regions(*cell_grid(image, normals, 8), CFG)
+    assert len(np.unique(labels)) == 2 and (labels[:, 0] != labels[:, -1]).all()
+    pixel, z, c = _priors_on(np.array([0, 0, -1.0]), -2.0, [[5, 5], [20, 30], [30, 50]])
+    # a prior in a border cell may belong to the neighbouring surface: it does not count
+    pixel, z, c = np.r_[pixel, [[44, 20]]], np.r_[z, 1.0], np.r_[c, 1.0]
+    out = plane_priors(
+        image,
+        normals,
+        K,
+        pixel,
+        z,
+        c,
+        PlaneConfig(stride=8, min_cells=10, min_priors=3, min_inlier_fraction=0.9),
+    )
+    assert out.regions == 1
+    assert (out.pixel[:, 0] < W // 2).all() and len(out.depth) == (H // 8) * (W // 16)
+
+
+def test_small_regions_and_missing_normals_are_ignored():
+    image, normals = _maps([0, 0, -1])
+    normals[:, : W - 16] = 0  # only a 2-cell-wide strip (16 cells) has normals
+    labels = plane_regions(*cell_grid(image, normals, 8), PlaneConfig(stride=8, min_cells=20))
+    assert (labels == -1).all()
+    labels = plane_regions(*cell_grid(image, normals, 8), PlaneConfig(stride=8, min_cells=16))
+    assert (labels[:, -2:] >= 0).all() and (labels[:, :-2] == -1).all()
+
+
+def test_grazing_cells_are_skipped():
+    n = np.array([0.0, -0.995, -np.sqrt(1 - 0.995**2)])  # a floor seen almost edge-on
+    image, normals = _maps(n)
+    pixel, z, c = _priors_on(n, -1.0, [[10, 60], [50, 62], [80, 58]])
+    out = plane_priors(image, normals, K, pixel, z, c, CFG)
+    cos = np.array([abs(n @ _ray(p)) / np.linalg.norm(_ray(p)) for p in out.pixel])
+    assert 0 < len(out.depth) < (H // 8) * (W // 8)  # the cells near the horizon and above it are skipped
+    assert (cos >= CFG.min_cos).all() and (out.depth > 0).all()
+
+
+def test_in_free_space_by_hand():
+    c2w = np.eye(4)[None]
+    maps = np.full((1, H, W), np.nan, np.float32)
+    maps[0, :, : W // 2] = 2.0  # the view saw a surface 2 m away on its left half
+    # left half: 1 m (free, in front of what was seen), 1.95 m (within the 5 % margin), 3 m (occluded);
+    # right half: nothing seen; behind the camera: not checked
+    points = np.array([[-0.5, 0, 1.0], [-0.9, 0, 1.95], [-1.5, 0, 3.0], [0.5, 0, 1.0], [0, 0, -1.0]])
+    free, checked = in_free_space(points, K[None], c2w, maps, margin=0.05)
+    assert free.tolist() == [True, False, False, False, False]
+    assert checked.tolist() == [True, True, True, False, False]
+
+
+def test_a_plane_floating_in_front_of_what_another_view_saw_is_dropped():
+    image, normals = _maps([0, 0, -1])
+    n = np.array([0, 0, -1.0])
+    near = plane_priors(image, normals, K, *_priors_on(n, -1.0, [[10, 10], [50, 30], [80, 50]]), CFG)
+    far = plane_priors(image, normals, K, *_priors_on(n, -2.0, [[10, 10], [50, 30], [80, 50]]), CFG)
+    Ks, c2w = np.stack([K, K]), np.stack([np.eye(4), np.eye(4)])
+    maps = np.full((2, H, W), np.nan, np.float32)
+    maps[1] = 2.0  # view 1, at the same place, saw the wall at 2 m: a plane at 1 m is in its free space
+    kept = drop_free_space_regions({0: near}, Ks, c2w, maps, CFG)
+    assert kept == {}
+    kept = drop_free_space_regions({0: far}, Ks, c2w, maps, CFG)
+    assert len(kept[0].depth) == len(far.depth) and kept[0].regions == 1
