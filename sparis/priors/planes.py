@@ -4,8 +4,9 @@ Matches are rare on painted walls, so the depth and reprojection losses leave th
 they drift. A normal map (input or estimated) shows where the image is one plane: grid cells whose
 normals and colours agree with their neighbours join one region. A region holding enough triangulated
 priors that agree on one plane (normal from the map, offset the median of the priors) gets a depth at
-every cell by intersecting the cell's ray with that plane. Regions whose priors disagree (two parallel
-surfaces at different depths) get nothing. All in one view's camera frame (OpenCV axes, metres).
+every cell by intersecting the cell's ray with that plane, unless the cell's nearest prior is off the
+plane (the region leaked into another surface). Regions whose priors disagree (two parallel surfaces at
+different depths) get nothing. All in one view's camera frame (OpenCV axes, metres).
 
 A region can still span two parallel surfaces of one colour with priors on only one of them; its plane
 then floats in front of the other. Such planes cross space other views saw through to their own priors:
@@ -20,6 +21,7 @@ import numpy as np
 import torch
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from sparis.geometry.camera import pixels_to_camera_directions, project
 
@@ -167,6 +169,12 @@ def plane_priors(
         cos = (r @ n) / np.linalg.norm(r, axis=-1)
         z = offset / np.where(np.abs(cos) > 1e-9, r @ n, 1e-9)
         ok = (np.abs(cos) >= config.min_cos) & (z > 0)
+        # a region can leak into another surface of the same normal (a table top into the floor): cells
+        # whose nearest prior in the region (border cells included) is off the plane are left out
+        near = inside & (labels[cv, cu] == label)
+        agree = np.abs(points[near] @ n - offset) < config.inlier_rel * depth[near]
+        _, nearest = cKDTree(pixel[near]).query(centres[cells])
+        ok &= agree[nearest]
         if not ok.any():
             continue
         regions += 1

@@ -95,8 +95,27 @@ def test_colour_edge_splits_regions_and_only_the_supported_one_grows():
         c,
         PlaneConfig(stride=8, min_cells=10, min_priors=3, min_inlier_fraction=0.9),
     )
+    assert out.regions == 1 and (out.pixel[:, 0] < W // 2).all()
+    np.testing.assert_allclose(out.depth, 2.0, rtol=1e-6)
+    # the cells nearest the off-plane border prior are left out, the rest of the left half is kept
+    nearest_bad = [
+        (x, y) for x in range(4, 48, 8) for y in range(4, 64, 8) if (x - 44) ** 2 + (y - 20) ** 2 < 20**2
+    ]
+    assert (H // 8) * (W // 16) - len(nearest_bad) <= len(out.depth) < (H // 8) * (W // 16)
+
+
+def test_cells_nearest_an_off_plane_prior_are_left_out():
+    # one region (same normal, same colour) holds a wall at 2 m and, on its right, a patch at 1.5 m
+    image, normals = _maps([0, 0, -1])
+    n = np.array([0, 0, -1.0])
+    wall = _priors_on(n, -2.0, [[10, 10], [20, 50], [30, 30], [40, 12], [12, 40]])
+    patch = _priors_on(n, -1.5, [[84, 28], [84, 36]])
+    pixel, z, c = (np.concatenate(a) for a in zip(wall, patch, strict=True))
+    out = plane_priors(image, normals, K, pixel, z, c, CFG)
     assert out.regions == 1
-    assert (out.pixel[:, 0] < W // 2).all() and len(out.depth) == (H // 8) * (W // 16)
+    np.testing.assert_allclose(out.depth, 2.0, rtol=1e-6)
+    assert not ((out.pixel[:, 0] > 76) & (np.abs(out.pixel[:, 1] - 32) < 8)).any()
+    assert (out.pixel[:, 0] < 40).sum() == 5 * (H // 8)  # the left cells all keep the wall
 
 
 def test_small_regions_and_missing_normals_are_ignored():
