@@ -31,6 +31,7 @@ ABLATION_ROWS = [
     "all",
     "no_epipolar_weight",
     "no_angular_filter",
+    "no_plane_priors",
 ]
 KEYS = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1")
 #: Targets of the issues (fast profile, 2 CPU cores).

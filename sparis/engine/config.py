@@ -70,10 +70,14 @@ PROFILES: dict[str, ReconstructionConfig] = {
     ),
     # The CPU default: a hash grid and small MLPs. Coarse-to-fine from 2 grid levels over the first half
     # (measured on seed 7: F 0.801 -> 0.843, and cheaper: early iterations skip the fine levels); more
-    # iterations did not help (1000: 0.836). About 6 minutes of training on 2 cores.
+    # iterations did not help (1000: 0.836). Plane priors where normal maps exist (docs/reconstruction.md).
+    # About 6 minutes of training on 2 cores.
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
-        train=TrainConfig(iterations=700, rays=384, prior_rays=96, coarse_to_fine=0.5, start_levels=2),
+        loss=LossConfig(plane=0.05),
+        train=TrainConfig(
+            iterations=700, rays=384, prior_rays=96, plane_rays=96, coarse_to_fine=0.5, start_levels=2
+        ),
         warm_start=WarmStartConfig(iterations=300),
     ),
     # The paper's network and schedule, for GPUs: 8x256 MLP on positional encoding, 200k iterations.
@@ -96,6 +100,7 @@ ABLATIONS: dict[str, dict[str, float | bool]] = {
     "reprojection": {"depth": 0.0, "normal": 0.0, "plane": 0.0},
     "all": {},
     "no_epipolar_weight": {"use_epipolar_weight": False},
+    "no_plane_priors": {"plane": 0.0},  # beyond the paper: what the plane priors add
 }
 
 

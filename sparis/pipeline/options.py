@@ -13,7 +13,15 @@ from typing import Any
 #: Method profiles (:data:`sparis.engine.config.PROFILES`; a test keeps the two lists equal).
 PROFILE_NAMES = ("smoke", "fast", "paper")
 #: Loss ablations (:data:`sparis.engine.config.ABLATIONS`; a test keeps the two lists equal).
-ABLATION_NAMES = ("no_priors", "normals", "depth", "reprojection", "all", "no_epipolar_weight")
+ABLATION_NAMES = (
+    "no_priors",
+    "normals",
+    "depth",
+    "reprojection",
+    "all",
+    "no_epipolar_weight",
+    "no_plane_priors",
+)
 SAMPLING_NAMES = ("all", "uniform", "coverage")
 MATCHER_NAMES = ("xfeat", "sift", "onnx")
 
