@@ -22,17 +22,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from sparis.pipeline.options import ABLATION_NAMES
+
 HEADLINE = [(7, 20), (8, 20), (9, 20), (7, 10)]
-ABLATION_ROWS = [
-    "no_priors",
-    "normals",
-    "depth",
-    "reprojection",
-    "all",
-    "no_epipolar_weight",
-    "no_angular_filter",
-    "no_plane_priors",
-]
+#: The loss ablations, then the priors-stage one.
+ABLATION_ROWS = [*ABLATION_NAMES, "no_angular_filter"]
 KEYS = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1")
 #: Targets of the issues (fast profile, 2 CPU cores).
 TARGETS = {"fscore_20_views": 0.85, "fscore_10_views": 0.75, "minutes_per_scene": 15}
