@@ -108,7 +108,7 @@ class Trainer:
         for v, pri in self.priors.items():
             if v in maps and len(pri.depth):
                 planes = plane_priors(
-                    self.bundle.image(v),
+                    self.images[v].cpu().numpy(),
                     maps[v],
                     self.bundle.K[v],
                     pri.pixel,
