@@ -18,13 +18,12 @@ from sparis.engine.optim import grid_adam
 from sparis.engine.warmstart import fit_targets, warm_start
 from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
-from sparis.mesh.fusion import splat_depths
 from sparis.models.batch import Key
 from sparis.models.losses import total_loss
 from sparis.models.surface import SurfaceModel
 from sparis.pipeline.priors import read_priors
 from sparis.priors.build import ViewPriors
-from sparis.priors.planes import PlanePriors, drop_free_space_regions, plane_priors
+from sparis.priors.planes import PlanePriors, view_plane_priors
 
 
 @dataclass
@@ -104,30 +103,10 @@ class Trainer:
         """Plane priors of the views with a normal map and triangulated priors (when the loss uses them)."""
         if self.config.loss.plane <= 0 or self.config.train.plane_rays <= 0:
             return {}
-        out = {}
-        for v, pri in self.priors.items():
-            if v in maps and len(pri.depth):
-                planes = plane_priors(
-                    self.images[v].cpu().numpy(),
-                    maps[v],
-                    self.bundle.K[v],
-                    pri.pixel,
-                    pri.depth,
-                    pri.certainty,
-                    self.config.planes,
-                )
-                if len(planes.depth):
-                    out[v] = planes
-        # what each view saw: its triangulated priors and its plane cells (stride-wide squares)
-        seen = np.full((self.bundle.num_views, self.height, self.width), np.nan, np.float32)
-        for v, pri in self.priors.items():
-            seen[v] = splat_depths(pri.pixel, pri.depth, self.width, self.height, radius=2)
-            if v in out:
-                cells = splat_depths(
-                    out[v].pixel, out[v].depth, self.width, self.height, self.config.planes.stride // 2
-                )
-                seen[v] = np.where(np.isfinite(seen[v]), seen[v], cells)
-        return drop_free_space_regions(out, self.bundle.K, self.bundle.c2w, seen, self.config.planes)
+        images = {v: self.images[v].cpu().numpy() for v in self.priors if v in maps}
+        return view_plane_priors(
+            list(self.priors.values()), maps, images, self.bundle.K, self.bundle.c2w, self.config.planes
+        )
 
     # --- batches -----------------------------------------------------------------------------------
 
@@ -135,6 +114,10 @@ class Trainer:
         """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
         o, d = camera_rays(self.K[view], self.c2w[view], pixels)
         return transform_points(self.norm_from_world, o), d
+
+    def _ray_depth(self, z: torch.Tensor, dirs: torch.Tensor, view: int) -> torch.Tensor:
+        """z-depths (metres) of ``view`` along unit rays ``dirs`` -> ray distances, normalised units."""
+        return z / (dirs @ self.c2w[view, :3, 2]) * self.scale
 
     def batch(self) -> dict:
         cfg = self.config.train
@@ -158,8 +141,8 @@ class Trainer:
             # z-depth (metres) -> distance along the unit ray, normalised units
             z_r = torch.as_tensor(pri.depth[sel], device=self.device).float()
             z_s = torch.as_tensor(pri.depth_src[sel], device=self.device).float()
-            batch[Key.PRIOR_DEPTH] = z_r / (d_r @ self.c2w[view, :3, 2]) * self.scale
-            batch[Key.PRIOR_DEPTH_SRC] = z_s / (d_s @ self.c2w[src, :3, 2]) * self.scale
+            batch[Key.PRIOR_DEPTH] = self._ray_depth(z_r, d_r, view)
+            batch[Key.PRIOR_DEPTH_SRC] = self._ray_depth(z_s, d_s, src)
             batch[Key.PRIOR_CERTAINTY] = torch.as_tensor(pri.certainty[sel], device=self.device).float()
             batch[Key.PRIOR_WEIGHT] = torch.as_tensor(pri.weight[sel], device=self.device).float()
             batch[Key.PIXEL_REF], batch[Key.PIXEL_SRC] = px_r, px_s
@@ -177,7 +160,7 @@ class Trainer:
             px = torch.as_tensor(plane.pixel[sel], device=self.device)
             o_q, d_q = self._rays(view, px)
             z_q = torch.as_tensor(plane.depth[sel], device=self.device)
-            batch[Key.PLANE_DEPTH] = z_q / (d_q @ self.c2w[view, :3, 2]) * self.scale
+            batch[Key.PLANE_DEPTH] = self._ray_depth(z_q, d_q, view)
             batch[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
             origins.append(o_q)
             dirs.append(d_q)

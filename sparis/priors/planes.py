@@ -24,6 +24,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from sparis.geometry.camera import pixels_to_camera_directions, project
+from sparis.mesh.fusion import splat_depths
 
 
 @dataclass(frozen=True)
@@ -254,3 +255,38 @@ def drop_free_space_regions(
         if keep.any():
             out[v] = pl.subset(keep)
     return out
+
+
+def view_plane_priors(
+    priors: list,
+    normals: dict[int, np.ndarray],
+    images: dict[int, np.ndarray],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    config: PlaneConfig = PlaneConfig(),
+) -> dict[int, PlanePriors]:
+    """Plane priors of every view with a normal map and triangulated priors, after the free-space check.
+
+    Args:
+        priors: the views' :class:`~sparis.priors.build.ViewPriors`; normals, images: view -> ``(H, W, 3)``
+            camera-frame normal map and colours; K ``(V, 3, 3)``, c2w ``(V, 4, 4)``: all bundle views.
+    """
+    out = {}
+    for pri in priors:
+        v = pri.view
+        if v in normals and v in images and len(pri.depth):
+            planes = plane_priors(images[v], normals[v], K[v], pri.pixel, pri.depth, pri.certainty, config)
+            if len(planes.depth):
+                out[v] = planes
+    if not out:
+        return {}
+    h, w = next(iter(images.values())).shape[:2]
+    # what each view saw: its triangulated priors and its plane cells (stride-wide squares)
+    seen = np.full((len(K), h, w), np.nan, np.float32)
+    for pri in priors:
+        v = pri.view
+        seen[v] = splat_depths(pri.pixel, pri.depth, w, h, radius=2)
+        if v in out:
+            cells = splat_depths(out[v].pixel, out[v].depth, w, h, config.stride // 2)
+            seen[v] = np.where(np.isfinite(seen[v]), seen[v], cells)
+    return drop_free_space_regions(out, K, c2w, seen, config)
