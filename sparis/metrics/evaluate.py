@@ -9,7 +9,7 @@ import trimesh
 
 from sparis.mesh.topology import submesh
 from sparis.metrics.mesh import SurfacePoints, mesh_statistics, point_metrics, surface_points
-from sparis.metrics.visibility import crop_to_box, frustum_faces, visible_faces
+from sparis.metrics.visibility import crop_to_box, frustum_faces, visible_faces, visible_points
 
 PROTOCOLS = ("neuris", "replica", "none")
 
@@ -60,6 +60,15 @@ def _points(mesh: trimesh.Trimesh, config: EvalConfig) -> SurfacePoints:
     return surface_points(mesh, config.spacing)
 
 
+def _seen_points(mesh: trimesh.Trimesh, cameras: Cameras, config: EvalConfig) -> SurfacePoints:
+    """NeuRIS: the surface points some camera sees (a per-point depth test, not per triangle)."""
+    pts = _points(mesh, config)
+    keep = visible_points(
+        pts.points, mesh, cameras.K, cameras.c2w, cameras.width, cameras.height, stride=config.pixel_stride
+    )
+    return SurfacePoints(pts.points[keep], pts.normals[keep])
+
+
 def evaluate_meshes(
     pred: trimesh.Trimesh, gt: trimesh.Trimesh, cameras: Cameras | None, config: EvalConfig = EvalConfig()
 ) -> dict:
@@ -69,17 +78,23 @@ def evaluate_meshes(
     """
     if cameras is None and config.protocol != "none":
         raise ValueError(f"protocol {config.protocol!r} needs the cameras")
-    if config.protocol != "none":
+    if config.protocol == "neuris":
         assert cameras is not None
-        gt_seen = cull(gt, cameras, config)
-        pred_seen = cull(crop_to_box(pred, gt.bounds, config.gt_box_scale), cameras, config)
+        gt_points = _seen_points(gt, cameras, config)
+        pred_points = _seen_points(crop_to_box(pred, gt.bounds, config.gt_box_scale), cameras, config)
+    elif config.protocol != "none":
+        assert cameras is not None
+        gt_points = _points(cull(gt, cameras, config), config)
+        pred_points = _points(
+            cull(crop_to_box(pred, gt.bounds, config.gt_box_scale), cameras, config), config
+        )
     else:
-        gt_seen, pred_seen = gt, pred
-    metrics = point_metrics(_points(pred_seen, config), _points(gt_seen, config), config.threshold)
+        gt_points, pred_points = _points(gt, config), _points(pred, config)
+    metrics = point_metrics(pred_points, gt_points, config.threshold)
     return {
         **metrics,
         "protocol": config.protocol,
         "pred_mesh": mesh_statistics(pred),
-        "gt_faces_counted": len(gt_seen.faces),
-        "pred_faces_counted": len(pred_seen.faces),
+        "gt_points_counted": len(gt_points.points),
+        "pred_points_counted": len(pred_points.points),
     }

@@ -14,7 +14,7 @@ from sparis.metrics.mesh import (
     surface_points,
     voxel_downsample,
 )
-from sparis.metrics.visibility import frustum_faces, visible_faces
+from sparis.metrics.visibility import frustum_faces, visible_faces, visible_points
 
 
 def square(side=1.0, subdivisions=4) -> trimesh.Trimesh:
@@ -106,6 +106,61 @@ def test_culling_drops_what_no_camera_sees():
     pred = trimesh.util.concatenate([front, behind])
     m = evaluate_meshes(pred, gt, cams, EvalConfig(protocol="neuris", pixel_stride=1))
     assert m["precision"] == 1.0
+
+
+def _wall_and_occluder():
+    """A wall at x = 3 of two triangles (y in [-3, 3], z in [-1, 1]) and a 0.5 m box at x = 2 in front.
+
+    Seen from the origin down +x (``camera_looking_down_x``: |y| < 1.92 and |z| < 1.44 at x = 3), the
+    box hides the wall's square |y|, |z| < 0.25 * 3 / 1.75 = 0.43 (the box's front face is at x = 1.75).
+    """
+    wall = trimesh.Trimesh(
+        vertices=[[3, -3, -1], [3, 3, -1], [3, 3, 1], [3, -3, 1]], faces=[[0, 1, 2], [0, 2, 3]]
+    )
+    box = trimesh.creation.box(extents=[0.5, 0.5, 0.5]).apply_translation([2, 0, 0])
+    return wall, box
+
+
+def test_visible_points_by_hand_on_large_triangles():
+    cams = camera_looking_down_x()
+    wall, box = _wall_and_occluder()
+    scene = trimesh.util.concatenate([wall, box])
+    points = np.array(
+        [
+            [3, 0, 0],  # behind the box
+            [3, 0.35, 0],  # behind the box, 1.3 pixels inside its shadow (edge at 0.43)
+            [3, 0.5, 0],  # beside the shadow
+            [3, 0.8, 0.8],
+            [3, 2.5, 0],  # outside the frustum
+            [1.75, 0, 0],  # the box's front face
+        ]
+    )
+    seen = visible_points(points, scene, cams.K, cams.c2w, cams.width, cams.height, stride=1)
+    assert seen.tolist() == [False, False, True, True, False, True]
+    # the triangle test keeps both wall triangles whole
+    faces = visible_faces(scene, cams.K, cams.c2w, cams.width, cams.height, stride=1)
+    assert faces[:2].all()
+
+
+def test_neuris_counts_only_the_seen_part_of_large_gt_triangles():
+    cams = camera_looking_down_x()
+    wall, box = _wall_and_occluder()
+    gt = trimesh.util.concatenate([wall, box])
+    # a prediction that has only what the camera can see of the wall: the hidden square and the parts
+    # outside the frustum are missing, which must not cost recall
+    fine = wall.copy()
+    for _ in range(6):
+        fine = fine.subdivide()
+    c = fine.triangles_center
+    hidden = (np.abs(c[:, 1]) < 0.4) & (np.abs(c[:, 2]) < 0.4)
+    outside = (np.abs(c[:, 1]) > 2.0) | (np.abs(c[:, 2]) > 1.5)
+    pred = trimesh.util.concatenate([fine.submesh([~hidden & ~outside], append=True), box])
+    m = evaluate_meshes(pred, gt, cams, EvalConfig(protocol="neuris", pixel_stride=1))
+    assert m["recall"] > 0.99 and m["precision"] > 0.99
+    # the seen wall area: the frustum's 3.84 x 2 (z is cut by the wall) minus the 0.86 x 0.86 shadow,
+    # plus the box's front face, at one point per 2 cm voxel (about 4 % fewer: the voxel thinning)
+    expected = (3.84 * 2.0 - 0.857**2 + 0.25) / 0.02**2
+    assert abs(m["gt_points_counted"] - expected) / expected < 0.08
 
 
 def test_cli_evaluate(tmp_path, capsys, tiny_dataset):
