@@ -73,6 +73,8 @@ class Trainer:
         self.normals = self._world_normals(camera_normals)
         self.priors = {p.view: p for p in read_priors(bundle)} if bundle.is_complete("priors") else {}
         self.planes = self._plane_priors(camera_normals)
+        if self.config.planes.drop_off_plane:
+            self.priors = self._without_off_plane(self.priors, self.planes)
         self.model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(dev)
         self.optim = grid_adam(self.model, config.train.lr, config.train.lr_grid)
         self.base_lrs = [config.train.lr, config.train.lr_grid]
@@ -103,10 +105,24 @@ class Trainer:
         """Plane priors of the views with a normal map and triangulated priors (when the loss uses them)."""
         if self.config.loss.plane <= 0 or self.config.train.plane_rays <= 0:
             return {}
-        images = {v: self.images[v].cpu().numpy() for v in self.priors if v in maps}
+        images = {v: self.images[v].cpu().numpy() for v in self.views if v in maps}
         return view_plane_priors(
             list(self.priors.values()), maps, images, self.bundle.K, self.bundle.c2w, self.config.planes
         )
+
+    @staticmethod
+    def _without_off_plane(
+        priors: dict[int, ViewPriors], planes: dict[int, PlanePriors]
+    ) -> dict[int, ViewPriors]:
+        """The triangulated priors less those inside a plane's region but off its plane (mostly wrong:
+        on seed 8, 75 % are off the GT depth by more than 3 %, against 1 % of those on their plane)."""
+        out = dict(priors)
+        for v, plane in planes.items():
+            if v in out and len(plane.off_plane):
+                keep = np.ones(len(out[v].depth), bool)
+                keep[plane.off_plane] = False
+                out[v] = out[v].subset(keep)
+        return out
 
     # --- batches -----------------------------------------------------------------------------------
 

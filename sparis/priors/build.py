@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import cv2
 import numpy as np
@@ -68,6 +68,11 @@ class ViewPriors:
     weight: np.ndarray  #: (N,) float32
     angle_deg: np.ndarray  #: (N,) float32 triangulation angle
     candidates: dict[int, tuple[float, int]] = field(default_factory=dict)  #: view -> (S, H)
+
+    def subset(self, keep: np.ndarray) -> ViewPriors:
+        """The priors selected by ``keep`` (a boolean mask or indices)."""
+        arrays = ("pixel", "pixel_src", "depth", "depth_src", "certainty", "weight", "angle_deg")
+        return replace(self, **{name: getattr(self, name)[keep] for name in arrays})
 
 
 def select_pairs(views: Sequence[int], overlap: np.ndarray, config: PriorConfig) -> list[tuple[int, int]]:

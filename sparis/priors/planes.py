@@ -15,7 +15,7 @@ then floats in front of the other. Such planes cross space other views saw throu
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import torch
@@ -42,6 +42,10 @@ class PlaneConfig:
     certainty: float = 0.5  #: plane priors get this times the median certainty of their inliers
     free_margin: float = 0.05  #: a point this fraction nearer than another view's prior is in free space
     max_free_fraction: float = 0.05  #: regions with more of their checked points in free space are dropped
+    drop_off_plane: bool = True  #: leave out triangulated priors inside a plane's region but off it
+    propagate: bool = True  #: carry planes into other views' regions that see the same plane
+    min_overlap_cells: int = 10  #: ... when this many of the region's cells land on the plane there
+    max_colour_views: float = 0.1  #: ... and the two regions' mean colours differ by less
 
 
 @dataclass
@@ -53,11 +57,21 @@ class PlanePriors:
     certainty: np.ndarray  #: (Q,) float32
     region: np.ndarray  #: (Q,) int64 the region (plane) of each point
     regions: int  #: planes accepted
+    #: (M,) int64 indices of the view's triangulated priors inside a region but off its plane
+    off_plane: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    off_region: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  #: (M,) their regions
 
     def subset(self, keep: np.ndarray) -> PlanePriors:
         region = self.region[keep]
+        off = np.isin(self.off_region, region)
         return PlanePriors(
-            self.pixel[keep], self.depth[keep], self.certainty[keep], region, len(np.unique(region))
+            self.pixel[keep],
+            self.depth[keep],
+            self.certainty[keep],
+            region,
+            len(np.unique(region)),
+            self.off_plane[off],
+            self.off_region[off],
         )
 
 
@@ -100,6 +114,12 @@ def plane_regions(colour: np.ndarray, normals: np.ndarray, config: PlaneConfig) 
     counts = np.bincount(labels)
     labels = np.where((counts[labels] >= config.min_cells) & valid.ravel(), labels, -1)
     return labels.reshape(h, w)
+
+
+def cell_centres(h: int, w: int, stride: int) -> np.ndarray:
+    """Pixel centres ``(h * w, 2)`` of an ``(h, w)`` cell grid, row-major."""
+    ys, xs = np.mgrid[0:h, 0:w]
+    return np.stack([xs * stride + (stride - 1) / 2, ys * stride + (stride - 1) / 2], -1).reshape(-1, 2)
 
 
 def plane_priors(
@@ -148,10 +168,9 @@ def plane_priors(
     prior_label = np.where(inside & interior[cv, cu], labels[cv, cu], -1)
     rays = pixels_to_camera_directions(Kt, torch.as_tensor(pixel, dtype=torch.float64)).numpy()
     points = rays * depth[:, None]  # z-depth lifts the z = 1 direction
-    ys, xs = np.mgrid[0:h, 0:w]
-    centres = np.stack([xs * s + (s - 1) / 2, ys * s + (s - 1) / 2], -1).reshape(-1, 2)
+    centres = cell_centres(h, w, s)
     cell_rays = pixels_to_camera_directions(Kt, torch.as_tensor(centres, dtype=torch.float64)).numpy()
-    out_px, out_z, out_c, out_r, regions = [], [], [], [], 0
+    out_px, out_z, out_c, out_r, off, off_r, regions = [], [], [], [], [], [], 0
     flat_labels, flat_n = labels.ravel(), cell_n.reshape(-1, 3)
     for label in np.unique(prior_label[prior_label >= 0]):
         on = prior_label == label
@@ -183,10 +202,20 @@ def plane_priors(
         out_z.append(z[ok])
         out_c.append(np.full(ok.sum(), config.certainty * np.median(certainty[on][inlier])))
         out_r.append(np.full(ok.sum(), label, np.int64))
+        off.append(np.flatnonzero(near)[~agree])
+        off_r.append(np.full((~agree).sum(), label, np.int64))
     if not out_px:
         return empty
     f32 = lambda parts: np.concatenate(parts).astype(np.float32)  # noqa: E731
-    return PlanePriors(f32(out_px), f32(out_z), f32(out_c), np.concatenate(out_r), regions)
+    return PlanePriors(
+        f32(out_px),
+        f32(out_z),
+        f32(out_c),
+        np.concatenate(out_r),
+        regions,
+        np.concatenate(off).astype(np.int64),
+        np.concatenate(off_r),
+    )
 
 
 def in_free_space(
@@ -257,6 +286,167 @@ def drop_free_space_regions(
     return out
 
 
+def _camera_rays(K: np.ndarray, pixel: np.ndarray) -> np.ndarray:
+    """``(N, 2)`` pixels -> ``(N, 3)`` camera-frame directions with z = 1 (float64)."""
+    Kt = torch.as_tensor(K, dtype=torch.float64)
+    return pixels_to_camera_directions(Kt, torch.as_tensor(pixel, dtype=torch.float64)).numpy()
+
+
+def _world_planes(pl: PlanePriors, K: np.ndarray, c2w: np.ndarray) -> dict[int, tuple[np.ndarray, float]]:
+    """Each region of one view's plane priors as a world plane ``n . X = d`` (unit ``n``)."""
+    world = (_camera_rays(K, pl.pixel) * pl.depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
+    out = {}
+    for label in np.unique(pl.region):
+        pts = world[pl.region == label]
+        if len(pts) < 3:
+            continue
+        centre = pts.mean(0)
+        _, sv, vt = np.linalg.svd(pts - centre, full_matrices=False)
+        if sv[1] < 1e-6 * max(sv[0], 1e-12):  # collinear cells: no plane
+            continue
+        out[int(label)] = (vt[-1], float(vt[-1] @ centre))
+    return out
+
+
+def _cell_map(pl: PlanePriors, h: int, w: int, stride: int) -> np.ndarray:
+    """``(h, w)`` region label of each cell holding a plane depth, -1 elsewhere."""
+    out = np.full((h, w), -1, np.int64)
+    out[(pl.pixel[:, 1] // stride).astype(int), (pl.pixel[:, 0] // stride).astype(int)] = pl.region
+    return out
+
+
+def propagate_planes(
+    planes: dict[int, PlanePriors],
+    images: dict[int, np.ndarray],
+    normals: dict[int, np.ndarray],
+    priors: dict[int, tuple[np.ndarray, np.ndarray]],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    config: PlaneConfig = PlaneConfig(),
+) -> dict[int, PlanePriors]:
+    """Carry planes found in some views into regions of other views that see the same plane.
+
+    A plain wall has few matches, so most views that see it find no plane of their own. A region of view
+    t without a plane takes view s's plane when the normals agree, the mean colours agree, and of the
+    region's cells that land (on that plane) in front of camera s inside its image, at least
+    ``min_overlap_cells`` and ``min_inlier_fraction`` fall on the cells of that plane in s. Cells that land
+    inside s's image elsewhere (occluded there, or another surface) get nothing; cells outside it extend
+    the plane. Where the region has priors of its own they must agree, as in :func:`plane_priors`.
+
+    Args:
+        planes: view -> its plane priors; images, normals: view -> ``(H, W, 3)`` colours and camera-frame
+            unit normals (the candidate views); priors: view -> triangulated ``(pixel (N, 2), z (N,))``;
+            K ``(V, 3, 3)``, c2w ``(V, 4, 4)``: all views.
+    Returns:
+        view -> plane priors of the regions that took a plane (region labels are the target view's).
+    """
+    s = config.stride
+    cos_min = np.cos(np.deg2rad(config.max_angle_deg))
+    sources = []  # (view, label, world normal, offset, region colour, certainty)
+    maps = {}
+    for v, pl in planes.items():
+        h, w = images[v].shape[0] // s, images[v].shape[1] // s
+        maps[v] = _cell_map(pl, h, w, s)
+        colour, _ = cell_grid(images[v], normals[v], s)
+        for label, (n, d) in _world_planes(pl, K[v], c2w[v]).items():
+            sources.append(
+                (v, label, n, d, colour[maps[v] == label].mean(0), float(pl.certainty[pl.region == label][0]))
+            )
+    out = {}
+    for t in images:
+        colour, cell_n = cell_grid(images[t], normals[t], s)
+        labels = plane_regions(colour, cell_n, config)
+        h, w = labels.shape
+        centres = cell_centres(h, w, s)
+        rays = _camera_rays(K[t], centres)
+        rot, origin = c2w[t][:3, :3], c2w[t][:3, 3]
+        own = set(planes[t].region.tolist()) if t in planes else set()
+        px_t, z_t = priors.get(t, (np.zeros((0, 2)), np.zeros(0)))
+        prior_cell = np.clip((px_t[:, 1] // s).astype(int), 0, h - 1) * w + np.clip(
+            (px_t[:, 0] // s).astype(int), 0, w - 1
+        )
+        parts: list[tuple[np.ndarray, np.ndarray, float, int, np.ndarray]] = []
+        for label in np.unique(labels[labels >= 0]):
+            if label in own:
+                continue
+            cells = np.flatnonzero(labels.ravel() == label)
+            n_t = rot @ cell_n.reshape(-1, 3)[cells].mean(0)
+            n_t /= np.linalg.norm(n_t)
+            mean_colour = colour.reshape(-1, 3)[cells].mean(0)
+            best = None
+            for v, src_label, n, d, src_colour, cert in sources:
+                if v == t or abs(n @ n_t) < cos_min:
+                    continue
+                if np.abs(mean_colour - src_colour).mean() >= config.max_colour_views:
+                    continue
+                # the plane in t's camera frame: n_c . X = d_c
+                n_c, d_c = rot.T @ n, d - n @ origin
+                r = rays[cells]
+                z = d_c / np.where(np.abs(r @ n_c) > 1e-9, r @ n_c, 1e-9)
+                ok = (np.abs(r @ n_c) / np.linalg.norm(r, axis=-1) >= config.min_cos) & (z > 0)
+                world = (r * z[:, None]) @ rot.T + origin
+                uv_t, zs_t = project(
+                    torch.as_tensor(K[v], dtype=torch.float64),
+                    torch.as_tensor(c2w[v], dtype=torch.float64),
+                    torch.as_tensor(world, dtype=torch.float64),
+                )
+                uv = np.nan_to_num(uv_t.numpy(), nan=-1.0)
+                hs, ws = maps[v].shape
+                cu, cv = np.floor(uv[:, 0] / s).astype(int), np.floor(uv[:, 1] / s).astype(int)
+                inside = (zs_t.numpy() > 0) & (cu >= 0) & (cu < ws) & (cv >= 0) & (cv < hs)
+                member = np.zeros(len(cells), bool)
+                member[inside] = maps[v][cv[inside], cu[inside]] == src_label
+                member &= ok
+                seen = (inside & ok).sum()
+                if (
+                    member.sum() < config.min_overlap_cells
+                    or member.sum() < config.min_inlier_fraction * seen
+                ):
+                    continue
+                if best is None or member.sum() > best[0]:
+                    best = (member.sum(), z, ok & (member | ~inside), n_c, d_c, cert)
+            if best is None:
+                continue
+            _, z, keep, n_c, d_c, cert = best
+            near = np.isin(prior_cell, cells)
+            off = np.zeros(0, np.int64)
+            if near.any():  # the region's own priors must agree with the carried plane
+                pts = _camera_rays(K[t], px_t[near]) * z_t[near][:, None]
+                agree = np.abs(pts @ n_c - d_c) < config.inlier_rel * z_t[near]
+                if agree.mean() < config.min_inlier_fraction:
+                    continue
+                _, nearest = cKDTree(px_t[near]).query(centres[cells])
+                keep &= agree[nearest]
+                off = np.flatnonzero(near)[~agree]
+            if keep.any():
+                parts.append((centres[cells][keep], z[keep], cert, int(label), off))
+        if parts:
+            out[t] = PlanePriors(
+                np.concatenate([p[0] for p in parts]).astype(np.float32),
+                np.concatenate([p[1] for p in parts]).astype(np.float32),
+                np.concatenate([np.full(len(p[1]), p[2]) for p in parts]).astype(np.float32),
+                np.concatenate([np.full(len(p[1]), p[3], np.int64) for p in parts]),
+                len(parts),
+                np.concatenate([p[4] for p in parts]),
+                np.concatenate([np.full(len(p[4]), p[3], np.int64) for p in parts]),
+            )
+    return out
+
+
+def _merge(a: PlanePriors | None, b: PlanePriors) -> PlanePriors:
+    if a is None:
+        return b
+    return PlanePriors(
+        np.concatenate([a.pixel, b.pixel]),
+        np.concatenate([a.depth, b.depth]),
+        np.concatenate([a.certainty, b.certainty]),
+        np.concatenate([a.region, b.region]),
+        a.regions + b.regions,
+        np.concatenate([a.off_plane, b.off_plane]),
+        np.concatenate([a.off_region, b.off_region]),
+    )
+
+
 def view_plane_priors(
     priors: list,
     normals: dict[int, np.ndarray],
@@ -265,7 +455,8 @@ def view_plane_priors(
     c2w: np.ndarray,
     config: PlaneConfig = PlaneConfig(),
 ) -> dict[int, PlanePriors]:
-    """Plane priors of every view with a normal map and triangulated priors, after the free-space check.
+    """Plane priors of every view with a normal map and triangulated priors, after the free-space check,
+    then (``config.propagate``) the planes carried into the other views with images and normal maps.
 
     Args:
         priors: the views' :class:`~sparis.priors.build.ViewPriors`; normals, images: view -> ``(H, W, 3)``
@@ -289,4 +480,19 @@ def view_plane_priors(
         if v in out:
             cells = splat_depths(out[v].pixel, out[v].depth, w, h, config.stride // 2)
             seen[v] = np.where(np.isfinite(seen[v]), seen[v], cells)
-    return drop_free_space_regions(out, K, c2w, seen, config)
+    kept = drop_free_space_regions(out, K, c2w, seen, config)
+    if not config.propagate or not kept:
+        return kept
+    views = [v for v in images if v in normals]
+    carried = propagate_planes(
+        kept,
+        {v: images[v] for v in views},
+        {v: normals[v] for v in views},
+        {p.view: (p.pixel, p.depth) for p in priors},
+        K,
+        c2w,
+        config,
+    )
+    for v, pl in drop_free_space_regions(carried, K, c2w, seen, config).items():
+        kept[v] = _merge(kept.get(v), pl)
+    return kept

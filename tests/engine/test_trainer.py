@@ -226,7 +226,14 @@ def test_plane_priors_enter_the_batch_and_the_loss_only_when_weighted(tiny_bundl
         depth = tiny_bundle.extra("depth", v)[ys.ravel(), xs.ravel()].astype(np.float32)
         ones = np.ones(len(depth), np.float32)
         trainer.priors[v] = dataclasses.replace(
-            pri, pixel=pixel, pixel_src=pixel, depth=depth, depth_src=depth, certainty=ones, weight=ones
+            pri,
+            pixel=pixel,
+            pixel_src=pixel,
+            depth=depth,
+            depth_src=depth,
+            certainty=ones,
+            weight=ones,
+            angle_deg=ones,
         )
     trainer.planes = trainer._plane_priors(trainer._normal_maps())
     assert trainer.planes, "the tiny scene's walls give planes"
@@ -239,3 +246,10 @@ def test_plane_priors_enter_the_batch_and_the_loss_only_when_weighted(tiny_bundl
     assert batch[Key.PLANE_DEPTH].shape == (16,) and (batch[Key.PLANE_DEPTH] > 0).all()
     assert len(batch["rays_o"]) == cfg.train.rays + 2 * cfg.train.prior_rays + 16
     assert "plane" in trainer.step()
+    # the priors a plane marks off its plane leave the depth losses, the others stay
+    pri = trainer.priors[view]
+    marked = dataclasses.replace(got, off_plane=np.array([0, 2]), off_region=got.region[:2])
+    kept = Trainer._without_off_plane(trainer.priors, {view: marked})
+    np.testing.assert_array_equal(kept[view].depth, np.delete(pri.depth, [0, 2]))
+    np.testing.assert_array_equal(kept[view].pixel_src, np.delete(pri.pixel_src, [0, 2], axis=0))
+    assert all(kept[v] is trainer.priors[v] for v in kept if v != view)

@@ -9,6 +9,7 @@ from sparis.priors.planes import (
     in_free_space,
     plane_priors,
     plane_regions,
+    propagate_planes,
 )
 
 H, W = 64, 96
@@ -116,6 +117,11 @@ def test_cells_nearest_an_off_plane_prior_are_left_out():
     np.testing.assert_allclose(out.depth, 2.0, rtol=1e-6)
     assert not ((out.pixel[:, 0] > 76) & (np.abs(out.pixel[:, 1] - 32) < 8)).any()
     assert (out.pixel[:, 0] < 40).sum() == 5 * (H // 8)  # the left cells all keep the wall
+    # the two patch priors are inside the wall's region but off its plane
+    assert out.off_plane.tolist() == [5, 6] and (out.off_region == out.region[0]).all()
+    # they follow their region: kept with it, dropped without it
+    assert out.subset(np.ones(len(out.depth), bool)).off_plane.tolist() == [5, 6]
+    assert len(out.subset(np.zeros(len(out.depth), bool)).off_plane) == 0
 
 
 def test_small_regions_and_missing_normals_are_ignored():
@@ -161,3 +167,66 @@ def test_a_plane_floating_in_front_of_what_another_view_saw_is_dropped():
     assert kept == {}
     kept = drop_free_space_regions({0: far}, Ks, c2w, maps, CFG)
     assert len(kept[0].depth) == len(far.depth) and kept[0].regions == 1
+
+
+def _two_views(shift=0.4):
+    """View 1 is view 0 moved ``shift`` metres along x: at 2 m, its pixel u sees view 0's u + 50 shift / 2."""
+    c2w = np.stack([np.eye(4), np.eye(4)])
+    c2w[1, 0, 3] = shift
+    return np.stack([K, K]), c2w
+
+
+def _wall_view0(image):
+    n = np.array([0, 0, -1.0])
+    pixel, z, c = _priors_on(n, -2.0, [[10, 10], [50, 30], [20, 50], [30, 30]])
+    return plane_priors(image, np.broadcast_to(n, (H, W, 3)).copy(), K, pixel, z, c, CFG)
+
+
+def test_a_plane_is_carried_into_a_view_without_priors():
+    image, normals = _maps([0, 0, -1])
+    Ks, c2w = _two_views()
+    planes = {0: _wall_view0(image)}
+    none = (np.zeros((0, 2)), np.zeros(0))
+    out = propagate_planes(
+        planes, {0: image, 1: image}, {0: normals, 1: normals}, {0: none, 1: none}, Ks, c2w, CFG
+    )
+    assert list(out) == [1] and out[1].regions == 1
+    assert len(out[1].depth) == (H // 8) * (W // 8)  # overlap on the plane, the rest extends it
+    np.testing.assert_allclose(out[1].depth, 2.0, rtol=1e-6)
+    np.testing.assert_allclose(out[1].certainty, CFG.certainty)
+
+
+def test_cells_landing_off_the_plane_in_the_source_view_get_nothing():
+    image, normals = _maps([0, 0, -1])
+    source = image.copy()
+    source[:, 72:] = 0.8  # view 0's right quarter is another region without priors: no plane there
+    Ks, c2w = _two_views()
+    planes = {0: _wall_view0(source)}
+    assert (planes[0].pixel[:, 0] < 72).all()
+    none = (np.zeros((0, 2)), np.zeros(0))
+    out = propagate_planes(
+        planes, {0: source, 1: image}, {0: normals, 1: normals}, {0: none, 1: none}, Ks, c2w, CFG
+    )
+    # view 1's cell centre u lands at u + 10 in view 0: columns 0-7 on the plane (8 of the 11 that land
+    # inside, over the 0.6 needed), 8-10 on the other region (left out), 11 outside view 0 (extends)
+    cols = np.unique(out[1].pixel[:, 0] // 8).astype(int).tolist()
+    assert cols == [0, 1, 2, 3, 4, 5, 6, 7, 11]
+    np.testing.assert_allclose(out[1].depth, 2.0, rtol=1e-6)
+
+
+def test_no_plane_is_carried_against_other_colours_or_the_views_own_priors():
+    image, normals = _maps([0, 0, -1])
+    Ks, c2w = _two_views()
+    planes = {0: _wall_view0(image)}
+    none = (np.zeros((0, 2)), np.zeros(0))
+    other = np.full_like(image, 0.8)
+    out = propagate_planes(
+        planes, {0: image, 1: other}, {0: normals, 1: normals}, {0: none, 1: none}, Ks, c2w, CFG
+    )
+    assert out == {}
+    # view 1's own priors put its wall at 3 m: the carried plane (2 m) disagrees with them
+    own = _priors_on(np.array([0, 0, -1.0]), -3.0, [[10, 10], [50, 30], [80, 50]])[:2]
+    out = propagate_planes(
+        planes, {0: image, 1: image}, {0: normals, 1: normals}, {0: none, 1: own}, Ks, c2w, CFG
+    )
+    assert out == {}
