@@ -71,7 +71,7 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # The CPU default: a hash grid and small MLPs. Coarse-to-fine from 2 grid levels over the first half
     # (measured on seed 7: F 0.801 -> 0.843, and cheaper: early iterations skip the fine levels); more
     # iterations did not help (1000: 0.836). Plane priors where normal maps exist (docs/reconstruction.md).
-    # About 6 minutes of training on 2 cores.
+    # About 9 minutes of training on 2 cores.
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
         loss=LossConfig(plane=0.05),
