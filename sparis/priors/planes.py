@@ -122,6 +122,12 @@ def cell_centres(h: int, w: int, stride: int) -> np.ndarray:
     return np.stack([xs * stride + (stride - 1) / 2, ys * stride + (stride - 1) / 2], -1).reshape(-1, 2)
 
 
+def _camera_rays(K: np.ndarray, pixel: np.ndarray) -> np.ndarray:
+    """``(N, 2)`` pixels -> ``(N, 3)`` camera-frame directions with z = 1 (float64)."""
+    Kt = torch.as_tensor(K, dtype=torch.float64)
+    return pixels_to_camera_directions(Kt, torch.as_tensor(pixel, dtype=torch.float64)).numpy()
+
+
 def plane_priors(
     image: np.ndarray,
     normals: np.ndarray,
@@ -142,7 +148,6 @@ def plane_priors(
     colour, cell_n = cell_grid(image, normals, s)
     labels = plane_regions(colour, cell_n, config)
     h, w = labels.shape
-    Kt = torch.as_tensor(K, dtype=torch.float64)
     empty = PlanePriors(
         np.zeros((0, 2), np.float32),
         np.zeros(0, np.float32),
@@ -166,10 +171,9 @@ def plane_priors(
         & (pad[1:-1, 2:] == labels)
     )
     prior_label = np.where(inside & interior[cv, cu], labels[cv, cu], -1)
-    rays = pixels_to_camera_directions(Kt, torch.as_tensor(pixel, dtype=torch.float64)).numpy()
-    points = rays * depth[:, None]  # z-depth lifts the z = 1 direction
+    points = _camera_rays(K, pixel) * depth[:, None]  # z-depth lifts the z = 1 direction
     centres = cell_centres(h, w, s)
-    cell_rays = pixels_to_camera_directions(Kt, torch.as_tensor(centres, dtype=torch.float64)).numpy()
+    cell_rays = _camera_rays(K, centres)
     out_px, out_z, out_c, out_r, off, off_r, regions = [], [], [], [], [], [], 0
     flat_labels, flat_n = labels.ravel(), cell_n.reshape(-1, 3)
     for label in np.unique(prior_label[prior_label >= 0]):
@@ -270,10 +274,7 @@ def drop_free_space_regions(
     for v, pl in planes.items():
         if not len(pl.depth):
             continue
-        rays = pixels_to_camera_directions(
-            torch.as_tensor(K[v], dtype=torch.float64), torch.as_tensor(pl.pixel, dtype=torch.float64)
-        ).numpy()
-        cam = rays * pl.depth[:, None]
+        cam = _camera_rays(K[v], pl.pixel) * pl.depth[:, None]
         world = cam @ c2w[v][:3, :3].T + c2w[v][:3, 3]
         free, checked = in_free_space(world, K, c2w, depth_maps, config.free_margin)
         keep = ~free
@@ -284,12 +285,6 @@ def drop_free_space_regions(
         if keep.any():
             out[v] = pl.subset(keep)
     return out
-
-
-def _camera_rays(K: np.ndarray, pixel: np.ndarray) -> np.ndarray:
-    """``(N, 2)`` pixels -> ``(N, 3)`` camera-frame directions with z = 1 (float64)."""
-    Kt = torch.as_tensor(K, dtype=torch.float64)
-    return pixels_to_camera_directions(Kt, torch.as_tensor(pixel, dtype=torch.float64)).numpy()
 
 
 def _world_planes(pl: PlanePriors, K: np.ndarray, c2w: np.ndarray) -> dict[int, tuple[np.ndarray, float]]:
