@@ -407,7 +407,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--ablation",
         default=None,
         help="loss ablation: no_priors, normals, depth, reprojection, all, no_epipolar_weight, "
-        "no_plane_priors",
+        "no_plane_priors, no_surface_sdf",
     )
     rec.add_argument("--no-angular-filter", action="store_true", help="ablation: source = most matches")
     rec.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")

@@ -71,10 +71,11 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # The CPU default: a hash grid and small MLPs. Coarse-to-fine from 2 grid levels over the first half
     # (measured on seed 7: F 0.801 -> 0.843, and cheaper: early iterations skip the fine levels); more
     # iterations did not help (1000: 0.836). Plane priors where normal maps exist (docs/reconstruction.md).
-    # About 9 minutes of training on 2 cores.
+    # |SDF| at the prior points pins the zero crossing on them (seed 8, shared priors: F 0.837 without,
+    # 0.862 at 0.1, 0.892 at 1, 0.892 at 3). About 8-9 minutes of training on 2 cores.
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
-        loss=LossConfig(plane=0.05),
+        loss=LossConfig(plane=0.05, surface_sdf=1.0),
         train=TrainConfig(
             iterations=700, rays=384, prior_rays=96, plane_rays=96, coarse_to_fine=0.5, start_levels=2
         ),
@@ -91,16 +92,19 @@ PROFILES: dict[str, ReconstructionConfig] = {
     ),
 }
 
-#: The paper's Table 3 rows as configs over a profile (normals need normal priors in the input). The
-#: "without angular filter" row is a priors config: ``PriorConfig(use_angular_filter=False)``.
+#: The paper's Table 3 rows as configs over a profile (normals need normal priors in the input); its
+#: single-prior rows leave out the terms beyond the paper. The "without angular filter" row is a priors
+#: config: ``PriorConfig(use_angular_filter=False)``.
+_BEYOND_PAPER = {"plane": 0.0, "surface_sdf": 0.0}
 ABLATIONS: dict[str, dict[str, float | bool]] = {
-    "no_priors": {"depth": 0.0, "reprojection": 0.0, "normal": 0.0, "plane": 0.0},
-    "normals": {"depth": 0.0, "reprojection": 0.0, "plane": 0.0},
-    "depth": {"reprojection": 0.0, "normal": 0.0, "plane": 0.0},
-    "reprojection": {"depth": 0.0, "normal": 0.0, "plane": 0.0},
+    "no_priors": {"depth": 0.0, "reprojection": 0.0, "normal": 0.0, **_BEYOND_PAPER},
+    "normals": {"depth": 0.0, "reprojection": 0.0, **_BEYOND_PAPER},
+    "depth": {"reprojection": 0.0, "normal": 0.0, **_BEYOND_PAPER},
+    "reprojection": {"depth": 0.0, "normal": 0.0, **_BEYOND_PAPER},
     "all": {},
     "no_epipolar_weight": {"use_epipolar_weight": False},
     "no_plane_priors": {"plane": 0.0},  # beyond the paper: what the plane priors add
+    "no_surface_sdf": {"surface_sdf": 0.0},  # beyond the paper: what pinning the zero crossing adds
 }
 
 

@@ -19,7 +19,7 @@ from sparis.engine.warmstart import fit_targets, warm_start
 from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
 from sparis.models.batch import Key
-from sparis.models.losses import total_loss
+from sparis.models.losses import surface_points, total_loss
 from sparis.models.surface import SurfaceModel
 from sparis.pipeline.priors import read_priors
 from sparis.priors.build import ViewPriors
@@ -214,6 +214,8 @@ class Trainer:
         self._use_levels(self.iteration)
         batch = self.batch()
         out = self.model.render(batch["rays_o"], batch["rays_d"], batch["image_ids"])
+        if self.config.loss.surface_sdf > 0:
+            out["surface_sdf"] = self.model.sdf.sdf(surface_points(batch))
         eik = None
         if self.config.loss.eikonal > 0 and self.config.loss.eikonal_points > 0:
             b = self.config.render.bound

@@ -22,6 +22,7 @@ class LossConfig:
     normal: float = 0.05  #: lambda_3, monocular normal (Eq. 15)
     eikonal: float = 0.05  #: lambda_4, eikonal
     plane: float = 0.0  #: beyond the paper: relative depth to the plane priors (sparis.priors.planes)
+    surface_sdf: float = 0.0  #: beyond the paper (Geo-NeuS): |SDF| at the prior points, normalised units
     depth_both_rays: bool = True  #: authors' code: depth loss on the reference and the source ray
     reprojection_both_ways: bool = True  #: authors' code: reprojection in both directions
     reprojection_l2: bool = True  #: authors' code: L2 pixel distance (paper: L1)
@@ -61,9 +62,39 @@ def normal_loss(pred: torch.Tensor, prior: torch.Tensor) -> torch.Tensor:
     return (pred - prior).abs().sum(-1).mean() + (1 - (pred * prior).sum(-1)).mean()
 
 
+def surface_sdf_loss(sdf: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
+    """Weighted mean ``|f(p)|`` at prior surface points: ``(P,)`` each -> scalar. The rendered depth of a
+    Laplace density lies behind the zero crossing (by about a third of beta head-on), so depth losses
+    alone leave the surface in front of its priors; this term pins the zero crossing itself."""
+    return (weight * sdf.abs()).sum() / weight.sum().clamp(min=1e-6)
+
+
 def eikonal_loss(grad: torch.Tensor) -> torch.Tensor:
     """``(|grad f| - 1)^2`` averaged, ``(M, 3)`` -> scalar."""
     return (grad.norm(dim=-1) - 1).square().mean()
+
+
+def surface_points(batch: dict) -> torch.Tensor:
+    """The prior surface points of a batch, ``(2P + Q, 3)`` normalised frame: each prior ray (reference,
+    then source) and each plane ray at its prior depth, in the order :func:`surface_weights` uses."""
+    n = int(batch[Key.RGB_RAYS])
+    depths = [batch[k] for k in (Key.PRIOR_DEPTH, Key.PRIOR_DEPTH_SRC, Key.PLANE_DEPTH) if k in batch]
+    if not depths:
+        return batch["rays_o"][:0]
+    d = torch.cat(depths)
+    o, r = batch["rays_o"][n : n + len(d)], batch["rays_d"][n : n + len(d)]
+    return o + d[:, None] * r
+
+
+def surface_weights(batch: dict, config: LossConfig) -> torch.Tensor:
+    """``(2P + Q,)`` weights of :func:`surface_points`: certainty (times the epipolar weight) per prior."""
+    parts = []
+    if Key.PRIOR_DEPTH in batch:
+        w = batch[Key.PRIOR_CERTAINTY] * (batch[Key.PRIOR_WEIGHT] if config.use_epipolar_weight else 1.0)
+        parts += [w, w]
+    if Key.PLANE_DEPTH in batch:
+        parts.append(batch[Key.PLANE_CERTAINTY])
+    return torch.cat(parts) if parts else batch["rays_o"][:0, 0]
 
 
 def total_loss(
@@ -115,6 +146,10 @@ def total_loss(
         d_plane = out["depth"][start : start + Q]
         terms["plane"] = config.plane * relative_depth_loss(
             d_plane, batch[Key.PLANE_DEPTH], batch[Key.PLANE_CERTAINTY]
+        )
+    if config.surface_sdf > 0 and "surface_sdf" in out and len(out["surface_sdf"]):
+        terms["surface_sdf"] = config.surface_sdf * surface_sdf_loss(
+            out["surface_sdf"], surface_weights(batch, config)
         )
     if config.normal > 0 and Key.NORMAL in batch:
         terms["normal"] = config.normal * normal_loss(out["normal"][:n], batch[Key.NORMAL])

@@ -21,6 +21,7 @@ ABLATION_NAMES = (
     "all",
     "no_epipolar_weight",
     "no_plane_priors",
+    "no_surface_sdf",
 )
 SAMPLING_NAMES = ("all", "uniform", "coverage")
 MATCHER_NAMES = ("xfeat", "sift", "onnx")

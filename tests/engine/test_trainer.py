@@ -13,7 +13,7 @@ from sparis.data.sampling import SamplingConfig
 from sparis.engine.config import ABLATIONS, PROFILES, profile
 from sparis.engine.trainer import Cancelled, Trainer
 from sparis.models.batch import Key
-from sparis.models.losses import LossConfig, total_loss
+from sparis.models.losses import LossConfig, surface_points, surface_weights, total_loss
 from sparis.pipeline.ingest import run_input
 from sparis.pipeline.priors import run_matches, run_priors
 from sparis.pipeline.reconstruct import rendered_metrics, run_training
@@ -65,13 +65,55 @@ def test_loss_terms_are_gated_by_keys_and_weights():
     assert set(terms) == {"rgb", "total"} and terms["rgb"].item() == pytest.approx(1.0)
 
 
+def test_surface_sdf_term_takes_each_prior_at_its_depth():
+    # one colour ray, then a reference and a source prior ray, then a plane ray (the batch's order)
+    batch = {
+        Key.RGB_RAYS: 1,
+        Key.RGB: torch.zeros(1, 3),
+        "rays_o": torch.tensor([[9.0, 9, 9], [0, 0, 0], [1, 0, 0], [0, 0, 0]]),
+        "rays_d": torch.tensor([[1.0, 0, 0], [0, 0, 1], [0, 1, 0], [1, 0, 0]]),
+        Key.PRIOR_DEPTH: torch.tensor([2.0]),
+        Key.PRIOR_DEPTH_SRC: torch.tensor([3.0]),
+        Key.PRIOR_CERTAINTY: torch.tensor([0.5]),
+        Key.PRIOR_WEIGHT: torch.tensor([0.5]),
+        Key.PLANE_DEPTH: torch.tensor([0.5]),
+        Key.PLANE_CERTAINTY: torch.tensor([1.0]),
+    }
+    points = surface_points(batch)
+    torch.testing.assert_close(points, torch.tensor([[0.0, 0, 2], [1, 3, 0], [0.5, 0, 0]]))
+    torch.testing.assert_close(surface_weights(batch, LossConfig()), torch.tensor([0.25, 0.25, 1.0]))
+    no_epi = LossConfig(use_epipolar_weight=False)
+    torch.testing.assert_close(surface_weights(batch, no_epi), torch.tensor([0.5, 0.5, 1.0]))
+    out = {"rgb": torch.zeros(1, 3), "depth": torch.tensor([1.0, 2.0, 3.0, 0.5]), "grad": torch.ones(4, 3)}
+    cfg = LossConfig(depth=0.0, reprojection=0.0, plane=0.0, eikonal=0.0, surface_sdf=2.0)
+    assert "surface_sdf" not in total_loss(out, batch, cfg, torch.eye(4), None)  # the trainer adds the SDF
+    out["surface_sdf"] = torch.tensor([0.1, -0.2, 0.0])
+    terms = total_loss(out, batch, cfg, torch.eye(4), None)
+    # (0.25 * 0.1 + 0.25 * 0.2 + 1 * 0) / 1.5 = 0.05, times the weight 2
+    assert terms["surface_sdf"].item() == pytest.approx(0.1)
+    assert "surface_sdf" not in total_loss(
+        out, batch, dataclasses.replace(cfg, surface_sdf=0.0), torch.eye(4), None
+    )
+
+
+def test_surface_sdf_pulls_the_zero_crossing_onto_the_prior_points(tiny_bundle):
+    cfg = smoke(40)
+    cfg = dataclasses.replace(cfg, loss=dataclasses.replace(cfg.loss, surface_sdf=1.0))
+    trainer = Trainer(tiny_bundle, cfg)
+    assert trainer.priors, "the tiny scene has triangulated priors"
+    first = trainer.step()["surface_sdf"]
+    last = np.mean([trainer.step()["surface_sdf"] for _ in range(39)][-5:])
+    assert last < 0.9 * first, (first, last)
+    assert "surface_sdf" not in Trainer(tiny_bundle, smoke(1)).step()  # off by default
+
+
 def test_training_lowers_the_colour_loss(tiny_bundle):
     trainer = Trainer(tiny_bundle, smoke(60))
     first = np.mean([trainer.step()["rgb"] for _ in range(10)])
     for _ in range(40):
         trainer.step()
     last = np.mean([trainer.step()["rgb"] for _ in range(10)])
-    assert last < first
+    assert last < first, (first, last)
 
 
 def test_killed_run_resumes_from_its_checkpoint_and_ends_the_same(tiny_bundle, tmp_path):
