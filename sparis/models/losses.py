@@ -74,6 +74,11 @@ def eikonal_loss(grad: torch.Tensor) -> torch.Tensor:
     return (grad.norm(dim=-1) - 1).square().mean()
 
 
+def prior_weight(batch: dict, config: LossConfig) -> torch.Tensor:
+    """``(P,)`` weight of each prior ray: its certainty, times its epipolar weight unless ablated."""
+    return batch[Key.PRIOR_CERTAINTY] * (batch[Key.PRIOR_WEIGHT] if config.use_epipolar_weight else 1.0)
+
+
 def surface_points(batch: dict) -> torch.Tensor:
     """The prior surface points of a batch, ``(2P + Q, 3)`` normalised frame: each prior ray (reference,
     then source) and each plane ray at its prior depth, in the order :func:`surface_weights` uses."""
@@ -90,7 +95,7 @@ def surface_weights(batch: dict, config: LossConfig) -> torch.Tensor:
     """``(2P + Q,)`` weights of :func:`surface_points`: certainty (times the epipolar weight) per prior."""
     parts = []
     if Key.PRIOR_DEPTH in batch:
-        w = batch[Key.PRIOR_CERTAINTY] * (batch[Key.PRIOR_WEIGHT] if config.use_epipolar_weight else 1.0)
+        w = prior_weight(batch, config)
         parts += [w, w]
     if Key.PLANE_DEPTH in batch:
         parts.append(batch[Key.PLANE_CERTAINTY])
@@ -111,7 +116,7 @@ def total_loss(
         terms["rgb"] = config.rgb * rgb_loss(out["rgb"][:n], batch[Key.RGB])
     if Key.PRIOR_DEPTH in batch and len(batch[Key.PRIOR_DEPTH]):
         P = len(batch[Key.PRIOR_DEPTH])
-        w = batch[Key.PRIOR_CERTAINTY] * (batch[Key.PRIOR_WEIGHT] if config.use_epipolar_weight else 1.0)
+        w = prior_weight(batch, config)
         d_ref, d_src = out["depth"][n : n + P], out["depth"][n + P : n + 2 * P]
         if config.depth > 0:
             loss = relative_depth_loss(d_ref, batch[Key.PRIOR_DEPTH], w)
