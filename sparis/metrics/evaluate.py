@@ -2,28 +2,50 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 import trimesh
 
 from sparis.mesh.topology import submesh
-from sparis.metrics.mesh import SurfacePoints, mesh_statistics, point_metrics, surface_points
-from sparis.metrics.visibility import crop_to_box, frustum_faces, visible_faces, visible_points
+from sparis.metrics.mesh import (
+    SurfacePoints,
+    mesh_statistics,
+    point_metrics,
+    surface_points,
+    voxel_downsample,
+)
+from sparis.metrics.visibility import (
+    DEFAULT_RANGE,
+    any_cell,
+    crop_to_box,
+    depth_test,
+    frustum_faces,
+    hit_map,
+    project_points,
+)
 
-PROTOCOLS = ("neuris", "replica", "none")
+PROTOCOLS = ("neuris", "firsthit", "replica", "none")
 
 
 @dataclass(frozen=True)
 class EvalConfig:
     """How a predicted mesh is compared with the GT mesh."""
 
-    protocol: str = "neuris"  #: neuris (ray-cast visibility) | replica (frustum, 200k samples) | none
+    protocol: str = "neuris"  #: neuris (ray-cast culling) | firsthit (pixel-ray hits) | replica | none
     threshold: float = 0.05  #: precision / recall distance, metres
     spacing: float = 0.02  #: neuris / none: point spacing on each surface, metres
     replica_samples: int = 200_000  #: replica: points sampled on each surface
     pixel_stride: int = 2  #: neuris: cast every n-th pixel ray
-    gt_box_scale: float = 1.1  #: the prediction is cropped to the GT bounding box grown by this
+    gt_box_scale: float = 1.1  #: neuris, replica: the prediction is cropped to the GT box grown by this
+    near: float = DEFAULT_RANGE[0]  #: neuris, firsthit: nearest z-depth that counts, metres
+    far: float | None = None  #: neuris, firsthit: farthest z-depth that counts (None: DEFAULT_RANGE)
+    range_source: str = "default"  #: where ``far`` came from, recorded with the metrics
+
+    @property
+    def depth_range(self) -> tuple[float, float]:
+        return self.near, DEFAULT_RANGE[1] if self.far is None else self.far
 
 
 @dataclass(frozen=True)
@@ -37,18 +59,12 @@ class Cameras:
 
 
 def cull(mesh: trimesh.Trimesh, cameras: Cameras, config: EvalConfig) -> trimesh.Trimesh:
-    """The part of ``mesh`` that counts under the protocol."""
+    """The part of ``mesh`` the Replica protocol counts (triangles with their centroid in a frustum)."""
     if config.protocol == "none" or len(mesh.faces) == 0:
         return mesh
-    if config.protocol == "neuris":
-        keep = visible_faces(
-            mesh, cameras.K, cameras.c2w, cameras.width, cameras.height, stride=config.pixel_stride
-        )
-    elif config.protocol == "replica":
-        keep = frustum_faces(mesh, cameras.K, cameras.c2w, cameras.width, cameras.height)
-    else:
-        raise ValueError(f"unknown protocol {config.protocol!r}; use one of {PROTOCOLS}")
-    return submesh(mesh, keep)
+    if config.protocol != "replica":
+        raise ValueError(f"cull() is the replica protocol's; got {config.protocol!r}")
+    return submesh(mesh, frustum_faces(mesh, cameras.K, cameras.c2w, cameras.width, cameras.height))
 
 
 def _points(mesh: trimesh.Trimesh, config: EvalConfig) -> SurfacePoints:
@@ -60,13 +76,55 @@ def _points(mesh: trimesh.Trimesh, config: EvalConfig) -> SurfacePoints:
     return surface_points(mesh, config.spacing)
 
 
-def _seen_points(mesh: trimesh.Trimesh, cameras: Cameras, config: EvalConfig) -> SurfacePoints:
-    """NeuRIS: the surface points some camera sees (a per-point depth test, not per triangle)."""
-    pts = _points(mesh, config)
-    keep = visible_points(
-        pts.points, mesh, cameras.K, cameras.c2w, cameras.width, cameras.height, stride=config.pixel_stride
+def neuris_points(
+    pred: trimesh.Trimesh, gt: trimesh.Trimesh, cameras: Cameras, config: EvalConfig
+) -> tuple[SurfacePoints, SurfacePoints]:
+    """NeuRIS's ScanNet culling (``evaluation/EvalScanNet.py``), per surface point, with a depth range.
+
+    GT: the points some camera sees (depth test against the GT's first hits, z in range). Prediction:
+    cropped to the GT box grown ``gt_box_scale``; a point counts when some camera sees it (depth test
+    against the prediction's own first hits, z in range) at a pixel where that camera's ray hits the GT,
+    and no camera that has it in its frustum looks at a pixel whose ray misses the GT (NeuRIS's 2D mask:
+    surfaces in front of windows and open doors, where the GT has nothing, do not count).
+    """
+    near, far = config.depth_range
+    gt_pts = _points(gt, config)
+    pred = crop_to_box(pred, gt.bounds, config.gt_box_scale)
+    pred_pts = _points(pred, config)
+    gt_seen = np.zeros(len(gt_pts.points), bool)
+    pred_seen = np.zeros(len(pred_pts.points), bool)
+    pred_off_gt = np.zeros(len(pred_pts.points), bool)
+    w, h, stride = cameras.width, cameras.height, config.pixel_stride
+    for k in range(len(cameras.c2w)):
+        K, c2w = cameras.K[k], cameras.c2w[k]
+        gt_hits = hit_map(gt, K, c2w, w, h, stride)
+        gt_seen |= depth_test(project_points(gt_pts.points, K, c2w, w, h, stride), gt_hits, near, far)
+        if len(pred_pts.points):
+            proj = project_points(pred_pts.points, K, c2w, w, h, stride)
+            on_gt = any_cell(proj, gt_hits.tri >= 0)
+            pred_seen |= depth_test(proj, hit_map(pred, K, c2w, w, h, stride), near, far) & on_gt
+            pred_off_gt |= proj.inside & ~on_gt
+    keep = pred_seen & ~pred_off_gt
+    return (
+        SurfacePoints(pred_pts.points[keep], pred_pts.normals[keep]),
+        SurfacePoints(gt_pts.points[gt_seen], gt_pts.normals[gt_seen]),
     )
-    return SurfacePoints(pts.points[keep], pts.normals[keep])
+
+
+def first_hit_points(mesh: trimesh.Trimesh, cameras: Cameras, config: EvalConfig) -> SurfacePoints:
+    """Where every ``pixel_stride``-th pixel ray of every camera first hits ``mesh`` with z in range,
+    thinned to one point per ``spacing`` voxel (what the views' depth sensor would have measured)."""
+    near, far = config.depth_range
+    points, normals = [], []
+    for k in range(len(cameras.c2w)):
+        hits = hit_map(mesh, cameras.K[k], cameras.c2w[k], cameras.width, cameras.height, config.pixel_stride)
+        ok = hits.in_range(near, far)
+        points.append(hits.points[ok])
+        normals.append(mesh.face_normals[hits.tri[ok]] if ok.any() else np.zeros((0, 3)))
+    pts = np.concatenate(points) if points else np.zeros((0, 3))
+    nrm = np.concatenate(normals) if normals else np.zeros((0, 3))
+    keep = voxel_downsample(pts, config.spacing)
+    return SurfacePoints(pts[keep], nrm[keep])
 
 
 def evaluate_meshes(
@@ -76,13 +134,21 @@ def evaluate_meshes(
 
     Without cameras only the ``none`` protocol applies.
     """
+    if config.protocol not in PROTOCOLS:
+        raise ValueError(f"unknown protocol {config.protocol!r}; use one of {PROTOCOLS}")
     if cameras is None and config.protocol != "none":
         raise ValueError(f"protocol {config.protocol!r} needs the cameras")
+    extra: dict = {}
     if config.protocol == "neuris":
         assert cameras is not None
-        gt_points = _seen_points(gt, cameras, config)
-        pred_points = _seen_points(crop_to_box(pred, gt.bounds, config.gt_box_scale), cameras, config)
-    elif config.protocol != "none":
+        pred_points, gt_points = neuris_points(pred, gt, cameras, config)
+    elif config.protocol == "firsthit":
+        assert cameras is not None
+        gt_points, pred_points = (
+            first_hit_points(gt, cameras, config),
+            first_hit_points(pred, cameras, config),
+        )
+    elif config.protocol == "replica":
         assert cameras is not None
         gt_points = _points(cull(gt, cameras, config), config)
         pred_points = _points(
@@ -90,11 +156,34 @@ def evaluate_meshes(
         )
     else:
         gt_points, pred_points = _points(gt, config), _points(pred, config)
+    if config.protocol in ("neuris", "firsthit"):
+        extra = {"range_m": list(config.depth_range), "range_source": config.range_source}
     metrics = point_metrics(pred_points, gt_points, config.threshold)
     return {
         **metrics,
         "protocol": config.protocol,
+        **extra,
         "pred_mesh": mesh_statistics(pred),
         "gt_points_counted": len(gt_points.points),
         "pred_points_counted": len(pred_points.points),
     }
+
+
+def sensor_range(depth_maps: np.ndarray | list[np.ndarray], quantile: float = 0.999) -> float | None:
+    """The farthest z-depth a capture's depth maps measure (the ``quantile`` of their valid values, so a
+    few stray far readings do not set it), metres; None when no map has a valid value."""
+    values = [np.asarray(d, dtype=np.float32) for d in depth_maps]
+    valid = np.concatenate([v[np.isfinite(v) & (v > 0)] for v in values]) if values else np.zeros(0)
+    if len(valid) == 0:
+        return None
+    return float(np.quantile(valid, quantile))
+
+
+def range_config(config: EvalConfig, depth_maps: np.ndarray | list[np.ndarray] | None) -> EvalConfig:
+    """``config`` with ``far`` from the input's depth maps where it is not set and the maps exist."""
+    if config.far is not None or depth_maps is None:
+        return config
+    far = sensor_range(depth_maps)
+    if far is None:
+        return config
+    return dataclasses.replace(config, far=round(far, 3), range_source="input depth maps (99.9th percentile)")

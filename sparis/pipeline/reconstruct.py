@@ -14,7 +14,7 @@ from sparis.engine.config import ReconstructionConfig, to_dict
 from sparis.engine.trainer import Progress, Trainer, load_trained, resolve_device
 from sparis.mesh.extract import extract_surface, remove_small_components
 from sparis.mesh.topology import submesh
-from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
+from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes, range_config
 from sparis.metrics.mesh import mesh_statistics
 from sparis.metrics.rendered import RenderMetricsConfig, depth_agreement, psnr, render_pixels
 from sparis.metrics.visibility import visible_faces
@@ -184,7 +184,9 @@ def run_metrics(
         views = bundle.sampling().selected
         w, h = bundle.image_size
         cams = Cameras(bundle.K[views], bundle.c2w[views], w, h)
-        values = evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, config or EvalConfig())
+        # the input's own depth maps, where it has them, say how far its sensor sees
+        config = range_config(config or EvalConfig(), bundle.extra("depth"))
+        values = evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, config)
         values["mesh"] = values.pop("pred_mesh")
     if recon is not None and bundle.is_complete("training"):
         values["rendering"] = rendered_metrics(bundle, recon)
