@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -29,6 +30,10 @@ def _positive(kind: str, minimum: int):
     return parse
 
 
+#: Capture effects ``--realistic`` can switch off one by one (``sparis.data.toy.capture.EFFECT_FIELDS``).
+EFFECT_SWITCHES = ("exposure", "white-balance", "vignetting", "blur", "noise", "jpeg", "pose-noise")
+
+
 def _cmd_toy(args: argparse.Namespace) -> int:
     from sparis.data.toy.export import write_toy_dataset
     from sparis.data.toy.scene import make_room, make_tiny
@@ -47,7 +52,15 @@ def _cmd_toy(args: argparse.Namespace) -> int:
             height=args.height or 468,
             exposure_jitter=args.exposure_jitter,
         )
-    dataset = write_toy_dataset(scene, out)
+    effects = None
+    if args.realistic:
+        from sparis.data.toy.capture import CaptureEffects
+
+        off = [name for name in EFFECT_SWITCHES if getattr(args, "no_" + name.replace("-", "_"))]
+        effects = CaptureEffects.realistic(seed=args.capture_seed).without(*off)
+    elif any(getattr(args, "no_" + name.replace("-", "_")) for name in EFFECT_SWITCHES):
+        raise CliError("--no-<effect> switches need --realistic")
+    dataset = write_toy_dataset(scene, out, effects)
     summary = {
         "output": str(out),
         "views": len(dataset.frames),
@@ -55,6 +68,7 @@ def _cmd_toy(args: argparse.Namespace) -> int:
         "height": scene.height,
         "room_size_m": [round(float(v), 3) for v in scene.room.size],
         "surfaces": len(scene.surfaces),
+        "realistic": effects is not None,
         "seconds": round(time.perf_counter() - start, 2),
     }
     print(json.dumps(summary))
@@ -153,40 +167,95 @@ def _cmd_priors(args: argparse.Namespace) -> int:
 
 
 def _cameras_from(path: Path):
-    """Cameras from a bundle (``.zarr``/``.zip``/URL) or any supported dataset folder."""
+    """Cameras and their depth maps (None when absent) from a bundle (``.zarr``/``.zip``/URL), an
+    evaluation folder (``eval/cameras.json``: the true cameras) or any supported dataset folder."""
     from sparis.data.bundle import Bundle, BundleError
+    from sparis.data.evaluation import is_eval_folder, read_eval
     from sparis.data.importers import load_dataset
     from sparis.metrics.evaluate import Cameras
+    from sparis.pipeline.ingest import read_depth
 
     if path.suffix in (".zarr", ".zip") or "://" in str(path):
         try:
             b = Bundle.open(path)
             w, h = b.image_size
-            return Cameras(b.K, b.c2w, w, h)
+            return Cameras(b.K, b.c2w, w, h), b.extra("depth")
         except BundleError as err:
             raise CliError(str(err)) from None
+    if is_eval_folder(path):
+        ev = read_eval(path)
+        return Cameras(ev.K, ev.c2w, ev.frames[0].width, ev.frames[0].height), ev.depth_maps()
     ds = load_dataset(path, check_images=False)
     f0 = ds.frames[0]
-    return Cameras(
+    depth = None
+    if all(f.depth for f in ds.frames):
+        depth = [read_depth(ds.root / str(f.depth), ds.depth_scale) for f in ds.frames]
+    cams = Cameras(
         np.stack([f.K for f in ds.frames]), np.stack([f.c2w for f in ds.frames]), f0.width, f0.height
     )
+    return cams, depth
 
 
 def _cmd_evaluate(args: argparse.Namespace) -> int:
     from sparis.data.errors import DatasetError
-    from sparis.metrics.evaluate import EvalConfig, evaluate_meshes
+    from sparis.metrics.evaluate import EvalConfig, evaluate_meshes, range_config
     from sparis.pipeline.ingest import load_mesh
 
     try:
         pred, gt = load_mesh(Path(args.pred)), load_mesh(Path(args.gt))
-        cameras = _cameras_from(Path(args.cameras)) if args.cameras else None
+        cameras, depth = _cameras_from(Path(args.cameras)) if args.cameras else (None, None)
     except DatasetError as err:
         raise CliError(str(err)) from None
     protocol = args.protocol or ("neuris" if cameras is not None else "none")
     if protocol != "none" and cameras is None:
         raise CliError(f"--protocol {protocol} needs --cameras INPUT")
-    config = EvalConfig(protocol=protocol, threshold=args.threshold)
+    config = EvalConfig(protocol=protocol, threshold=args.threshold, near=args.near, far=args.far)
+    if args.far is not None:
+        config = dataclasses.replace(config, range_source="--far")
+    config = range_config(config, depth)
     print(json.dumps(evaluate_meshes(pred, gt, cameras, config), indent=1))
+    return 0
+
+
+def _cmd_fuse(args: argparse.Namespace) -> int:
+    from sparis.data.errors import DatasetError
+    from sparis.data.importers import load_dataset
+    from sparis.mesh.fusion import fuse_depth_maps
+    from sparis.pipeline.ingest import read_depth
+
+    try:
+        ds = load_dataset(Path(args.input), check_images=False)
+        missing = [f.name for f in ds.frames if not f.depth]
+        if missing:
+            raise CliError(f"{args.input}: frames without depth maps: {missing[:5]}")
+        depth = np.stack([read_depth(ds.root / str(f.depth), ds.depth_scale) for f in ds.frames])
+    except DatasetError as err:
+        raise CliError(str(err)) from None
+    start = time.perf_counter()
+    mesh = fuse_depth_maps(
+        depth,
+        np.stack([f.K for f in ds.frames]),
+        np.stack([f.c2w for f in ds.frames]),
+        voxel=args.voxel,
+        truncation=args.truncation,
+        depth_range=(args.near, args.far),
+        min_observations=args.min_observations,
+    )
+    if len(mesh.faces) == 0:
+        raise CliError(f"{args.input}: the fused depth has no surface")
+    mesh.export(args.output)
+    summary = {
+        "output": args.output,
+        "views": len(ds.frames),
+        "faces": len(mesh.faces),
+        "area_m2": round(float(mesh.area), 3),
+        "voxel_m": args.voxel,
+        "truncation_m": args.truncation,
+        "depth_range_m": [args.near, args.far],
+        "min_observations": args.min_observations,
+        "seconds": round(time.perf_counter() - start, 1),
+    }
+    print(json.dumps(summary))
     return 0
 
 
@@ -319,6 +388,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--tiny", action="store_true", help="the tiny test scene (a cube room, a ball and a box)"
     )
     toy.add_argument("--overwrite", action="store_true", help="write into a non-empty folder")
+    toy.add_argument(
+        "--realistic",
+        action="store_true",
+        help="capture it as a phone would: exposure, white balance, vignetting, motion blur, noise, JPEG 85, "
+        "SLAM-like pose errors (1 cm, 0.5 deg); depth, normals and true poses go to eval/ only",
+    )
+    toy.add_argument("--capture-seed", type=int, default=0, help="seed of the capture effects' draws")
+    for name in EFFECT_SWITCHES:
+        toy.add_argument(f"--no-{name}", action="store_true", help=f"with --realistic: no {name}")
     toy.set_defaults(run=_cmd_toy)
 
     bundle = sub.add_parser("bundle", help="import a dataset folder, choose views and write a scene bundle")
@@ -382,11 +460,32 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--threshold", type=float, default=0.05, help="precision/recall distance, metres")
     ev.add_argument(
         "--protocol",
-        choices=["neuris", "replica", "none"],
+        choices=["neuris", "firsthit", "replica", "none"],
         default=None,
-        help="culling protocol (default: neuris with --cameras, else none)",
+        help="culling protocol (default: neuris with --cameras, else none; docs/metrics.md)",
+    )
+    ev.add_argument("--near", type=float, default=0.05, help="nearest z-depth that counts, metres")
+    ev.add_argument(
+        "--far",
+        type=float,
+        default=None,
+        help="farthest z-depth that counts, metres (default: the cameras' depth maps' range, else 5)",
     )
     ev.set_defaults(run=_cmd_evaluate)
+
+    fuse = sub.add_parser(
+        "fuse", help="fuse a dataset's sensor depth maps into a mesh (TSDF): the GT of an RGB-D capture"
+    )
+    fuse.add_argument("input", help="dataset folder whose frames have depth maps")
+    fuse.add_argument("--output", required=True, help="mesh file (PLY/OBJ/GLB)")
+    fuse.add_argument("--voxel", type=float, default=0.02, help="TSDF voxel size, metres")
+    fuse.add_argument("--truncation", type=float, default=0.06, help="TSDF truncation, metres")
+    fuse.add_argument("--near", type=float, default=0.3, help="nearest depth reading used, metres")
+    fuse.add_argument("--far", type=float, default=4.0, help="farthest depth reading used, metres")
+    fuse.add_argument(
+        "--min-observations", type=int, default=3, help="views that must see a voxel for it to count"
+    )
+    fuse.set_defaults(run=_cmd_fuse)
 
     rec = sub.add_parser("reconstruct", help="the whole job: dataset -> mesh.ply, metrics.json, scene.zarr")
     rec.add_argument("input", help="dataset folder (any supported format) or a scene bundle")

@@ -110,3 +110,58 @@ def prior_tsdf(
     hi = np.quantile(points, 0.995, axis=0) + 0.1
     tsdf, weight = tsdf_fuse(depth, K, c2w, lo, hi, voxel, truncation)
     return tsdf, weight, lo
+
+
+def depth_box(
+    depth_maps: np.ndarray, K: np.ndarray, c2w: np.ndarray, margin: float = 0.1, stride: int = 8
+) -> tuple[np.ndarray, np.ndarray]:
+    """The box ``(lo (3,), hi (3,))`` spanned by every ``stride``-th pixel of ``(V, H, W)`` z-depth maps
+    (NaN or 0: none) lifted to the world, 0.1-99.9 % quantiles grown by ``margin`` metres."""
+    V, H, W = depth_maps.shape
+    v, u = np.mgrid[0:H:stride, 0:W:stride]
+    pts = []
+    for k in range(V):
+        z = depth_maps[k, v, u]
+        ok = np.isfinite(z) & (z > 0)
+        x = (u[ok] - K[k, 0, 2]) / K[k, 0, 0] * z[ok]
+        y = (v[ok] - K[k, 1, 2]) / K[k, 1, 1] * z[ok]
+        cam = np.stack([x, y, z[ok]], -1)
+        pts.append(cam @ c2w[k, :3, :3].T + c2w[k, :3, 3])
+    allp = np.concatenate(pts) if pts else np.zeros((0, 3))
+    if len(allp) == 0:
+        raise ValueError("no valid depth to fuse")
+    return np.quantile(allp, 0.001, axis=0) - margin, np.quantile(allp, 0.999, axis=0) + margin
+
+
+def fuse_depth_maps(
+    depth_maps: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    voxel: float = 0.02,
+    truncation: float = 0.06,
+    depth_range: tuple[float, float] = (0.3, 4.0),
+    min_observations: int = 3,
+) -> trimesh.Trimesh:
+    """A mesh from dense sensor depth: the ground truth of a real RGB-D capture, or what a depth camera
+    alone gives (the best a method could hope for from the same views).
+
+    Args:
+        depth_maps: ``(V, H, W)`` z-depth, metres (0 or NaN: no reading); K ``(V, 3, 3)``; c2w
+            ``(V, 4, 4)`` OpenCV axes.
+        voxel, truncation: TSDF grid spacing and truncation distance, metres.
+        depth_range: readings outside ``[near, far]`` are dropped (a Kinect's error grows as z^2:
+            about 1 cm at 2 m and 4.5 cm at 4 m).
+        min_observations: the surface is kept only where at least this many views saw the voxel (one
+            stray reading makes no surface).
+    Returns:
+        The zero level set, world frame, metres.
+    """
+    depth = np.where(
+        np.isfinite(depth_maps) & (depth_maps >= depth_range[0]) & (depth_maps <= depth_range[1]),
+        depth_maps,
+        np.nan,
+    ).astype(np.float32)
+    lo, hi = depth_box(np.nan_to_num(depth, nan=0.0), K, c2w, margin=2 * truncation)
+    tsdf, weight = tsdf_fuse(depth, K, c2w, lo, hi, voxel, truncation)
+    weight = np.where(weight >= min_observations, weight, 0.0)
+    return tsdf_mesh(tsdf, weight, lo, voxel)

@@ -128,7 +128,11 @@ def read_transforms(root: Path, path: Path | None = None) -> Dataset:
     source = {"format": "nerfstudio", "file": path.name, "conversions": conversions}
     if "applied_transform" in doc:
         source["applied_transform"] = applied[:3].tolist()
-    return Dataset(root, frames, None, source)
+    # nerfstudio multiplies 16-bit depth by depth_unit_scale_factor (default 1e-3: millimetres)
+    scale = doc.get("depth_unit_scale_factor", 1e-3)
+    if isinstance(scale, bool) or not isinstance(scale, int | float) or not scale > 0:
+        raise DatasetError("invalid_field", "must be positive", file=path, field="depth_unit_scale_factor")
+    return Dataset(root, frames, None, source, depth_scale=1.0 / scale)
 
 
 def _relative(value: object) -> str | None:
