@@ -1,13 +1,19 @@
-"""The reconstruction benchmark: ``sparis reconstruct`` on fixed toy rooms, with the F-score family,
-wall time per stage and peak memory per scene, the medians, and a baseline row: the scene's own
-triangulated priors fused directly (TSDF), without training. Prints one JSON document.
+"""The reconstruction benchmark: ``sparis reconstruct`` on scenes as users capture them, with the
+F-score family, wall time per stage and peak memory per scene, the medians, and two baselines beside
+every row: the scene's own triangulated priors fused directly (TSDF, no training) and COLMAP (SIFT,
+triangulation with the known poses, Open3D's Poisson; ``benchmarks/colmap_baseline.py``). Prints one
+JSON document.
 
-    python -m benchmarks.reconstruct                 # headline: seeds 7 8 9 at 20 views, seed 7 at 10 views
-    python -m benchmarks.reconstruct --quick         # one scene (seed 7, 20 views)
-    python -m benchmarks.reconstruct --tiny          # the tiny scene, smoke profile (CI sanity check)
-    python -m benchmarks.reconstruct --ablation      # the paper's Table 3 rows on seed 7
+    python -m benchmarks.reconstruct              # headline: realistic 7 8 9 (20 views), 7 (10), cabinet
+    python -m benchmarks.reconstruct --exact      # those toy rooms with exact normals and poses (no headline)
+    python -m benchmarks.reconstruct --quick      # one scene: realistic seed 7, 20 views
+    python -m benchmarks.reconstruct --tiny       # the tiny scene, smoke profile (CI sanity check)
+    python -m benchmarks.reconstruct --ablation   # the paper's Table 3 rows on realistic seed 7
+    python -m benchmarks.reconstruct --scaling    # cost against views (cabinet 10/20/40) and resolution
 
-Each scene runs in a spawned process, so its peak memory is its own.
+Every row is evaluated the same way (``benchmarks/scenes.py``): NeuRIS culling by the selected views'
+true cameras within the scene's depth range. Each scene runs in a spawned process, so its peak memory
+is its own.
 """
 
 from __future__ import annotations
@@ -24,28 +30,71 @@ from pathlib import Path
 
 from sparis.pipeline.options import ABLATION_NAMES
 
-HEADLINE = [(7, 20), (8, 20), (9, 20), (7, 10)]
+#: (kind, seed, views): the scenes of each mode.
+HEADLINE = [
+    ("realistic", 7, 20),
+    ("realistic", 8, 20),
+    ("realistic", 9, 20),
+    ("realistic", 7, 10),
+    ("cabinet", 0, 20),
+]
+EXACT = [("exact", 7, 20), ("exact", 8, 20), ("exact", 9, 20), ("exact", 7, 10)]
+#: (kind, seed, views, width, height)
+SCALING = [
+    ("cabinet", 0, 10, 640, 480),
+    ("cabinet", 0, 20, 640, 480),
+    ("cabinet", 0, 40, 640, 480),
+    ("realistic", 7, 20, 320, 240),
+    ("realistic", 7, 20, 640, 480),
+    ("realistic", 7, 20, 1280, 960),
+]
 #: The loss ablations, then the priors-stage one.
 ABLATION_ROWS = [*ABLATION_NAMES, "no_angular_filter"]
 KEYS = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1")
-#: Targets of the issues (fast profile, 2 CPU cores).
+#: Targets of the issues (fast profile, 2 CPU cores), on the exact toy rooms where they were set.
 TARGETS = {"fscore_20_views": 0.85, "fscore_10_views": 0.75, "minutes_per_scene": 15}
 
 
-def _baseline(bundle_path: Path) -> dict:
+def _prepare(job: dict, folder: Path):
+    from benchmarks.scenes import cabinet_scene, toy_scene
+
+    if job["kind"] == "cabinet":
+        return cabinet_scene(folder, views=job["views"])
+    return toy_scene(
+        folder,
+        job["seed"],
+        job["views"],
+        realistic=job["kind"] == "realistic",
+        width=job.get("width", 624),
+        height=job.get("height", 468),
+        tiny=job["kind"] == "tiny",
+    )
+
+
+def _keep_dir(job: dict) -> Path:
+    size = f"-{job['width']}x{job['height']}" if "width" in job else ""
+    return Path(job["keep"]) / f"{job['kind']}-{job['seed']}-{job['views']}{size}-{job['row']}"
+
+
+def _keep(job: dict, name: str, mesh) -> None:
+    """Save a row's mesh under ``--keep DIR`` so it can be evaluated again without training again."""
+    if job.get("keep"):
+        _keep_dir(job).mkdir(parents=True, exist_ok=True)
+        mesh.export(_keep_dir(job) / f"{name}.ply")
+
+
+def _tsdf_baseline(job: dict, bundle, scene, names: list[str]) -> dict:
     """TSDF fusion of the bundle's prior depths, evaluated like the trained mesh."""
     import numpy as np
-    import trimesh
 
-    from sparis.data.bundle import Bundle
     from sparis.mesh.fusion import prior_tsdf, tsdf_mesh
-    from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
     from sparis.pipeline.priors import read_priors
     from sparis.priors.build import view_points_world
 
-    bundle = Bundle.open(bundle_path)
     w, h = bundle.image_size
     priors = [p for p in read_priors(bundle) if len(p.depth)]
+    if not priors:
+        return {"error": "no priors"}
     views = [p.view for p in priors]
     start = time.perf_counter()
     pts = np.concatenate([view_points_world(p, bundle.K, bundle.c2w) for p in priors])
@@ -54,54 +103,78 @@ def _baseline(bundle_path: Path) -> dict:
     )
     mesh = tsdf_mesh(tsdf, weight, lo, 0.03)
     seconds = round(time.perf_counter() - start, 1)
-    gt = bundle.gt_mesh()
-    assert gt is not None
+    _keep(job, "baseline_tsdf", mesh)
+    return {**scene.evaluate(mesh, names), "faces": len(mesh.faces), "seconds": seconds}
+
+
+def _colmap_baseline(job: dict, bundle, scene, names: list[str]) -> dict:
+    """COLMAP on the same views, with the poses the method got (noisy where the capture's are)."""
+    try:
+        from benchmarks.colmap_baseline import colmap_baseline
+    except ImportError as err:  # pragma: no cover - the bench extra is missing
+        return {"error": f"{err} (pip install -e '.[bench]')"}
     sel = bundle.sampling().selected
-    cams = Cameras(bundle.K[sel], bundle.c2w[sel], w, h)
-    values = evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, EvalConfig())
-    return {**{k: round(float(values[k]), 4) for k in KEYS}, "faces": len(mesh.faces), "seconds": seconds}
+    files = bundle.group["input"].attrs["files"]
+    images = [scene.dataset / files[v] for v in sel]
+    w, h = bundle.image_size
+    try:
+        mesh, info = colmap_baseline(images, bundle.K[sel], bundle.c2w[sel], w, h)
+    except ImportError as err:  # pragma: no cover - pycolmap or open3d fails to load
+        return {"error": f"{err} (pip install -e '.[bench]')"}
+    _keep(job, "baseline_colmap", mesh)
+    return {**scene.evaluate(mesh, names), **info}
 
 
 def _scene(job: dict, queue) -> None:
-    """One scene in its own process: toy room -> reconstruct -> metrics, timings, peak memory."""
-    from sparis.data.toy.export import write_toy_dataset
-    from sparis.data.toy.scene import make_room, make_tiny
+    """One scene in its own process: prepare -> reconstruct -> evaluate, timings, peak memory, baselines."""
+    import trimesh
+
+    from sparis.data.bundle import Bundle
     from sparis.pipeline.options import JobOptions
     from sparis.pipeline.run import reconstruct
 
     root = Path(job["dir"])
-    if job["tiny"]:
-        write_toy_dataset(make_tiny(), root / "data")
-    else:
-        write_toy_dataset(make_room(seed=job["seed"], views=job["views"]), root / "data")
-    options = JobOptions(**job["options"])
+    scene = _prepare(job, root / "data")
+    options = JobOptions(**{**job["options"], **({"views": scene.views} if scene.views else {})})
     start = time.perf_counter()
-    metrics = reconstruct(root / "data", root / "out", options)
+    metrics = reconstruct(scene.dataset, root / "out", options, gt_mesh=scene.gt_mesh)
+    total = round(time.perf_counter() - start, 1)
+    peak = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+    bundle = Bundle.open(root / "out" / "scene.zarr")
+    names = [bundle.names[v] for v in bundle.sampling().selected]
+    mesh = trimesh.load(root / "out" / "mesh.ply", force="mesh", process=False)
+    _keep(job, "sparis", mesh)
+    if job.get("keep"):
+        (_keep_dir(job) / "views.json").write_text(json.dumps({"names": names, "scene": scene.name}))
     row = {
+        "scene": scene.name,
+        "kind": job["kind"],
         "seed": job["seed"],
-        "views": job["views"],
+        "views": len(names),
+        "resolution": list(bundle.image_size),
         "row": job["row"],
-        **{k: round(float(metrics[k]), 4) for k in KEYS},
+        **scene.evaluate(mesh, names),
+        "pipeline_fscore": round(float(metrics.get("fscore", float("nan"))), 4),
         "seconds": metrics["seconds"],
-        "total_s": round(time.perf_counter() - start, 1),
-        "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+        "total_s": total,
+        "peak_rss_mb": peak,
     }
-    if job["baseline"]:
-        row["baseline_tsdf"] = _baseline(root / "out" / "scene.zarr")
+    if job["baselines"]:
+        row["baseline_tsdf"] = _tsdf_baseline(job, bundle, scene, names)
+        row["baseline_colmap"] = _colmap_baseline(job, bundle, scene, names)
     queue.put(row)
 
 
-def run_scene(seed: int, views: int, options: dict, row: str, baseline: bool, tiny: bool = False) -> dict:
+def run_scene(job: dict) -> dict:
     ctx = multiprocessing.get_context("spawn")
     queue = ctx.Queue()
     with tempfile.TemporaryDirectory() as tmp:
-        job = {"dir": tmp, "seed": seed, "views": views, "options": options, "row": row}
-        job.update(baseline=baseline, tiny=tiny)
-        proc = ctx.Process(target=_scene, args=(job, queue))
+        proc = ctx.Process(target=_scene, args=({**job, "dir": tmp}, queue))
         proc.start()
         proc.join()
         if proc.exitcode != 0:
-            return {"seed": seed, "views": views, "row": row, "error": f"exit code {proc.exitcode}"}
+            keep = ("kind", "seed", "views", "row")
+            return {**{k: job[k] for k in keep}, "error": f"exit code {proc.exitcode}"}
         return queue.get()
 
 
@@ -110,9 +183,42 @@ def _medians(rows: list[dict]) -> dict:
     if not ok:
         return {}
     out = {k: round(statistics.median(r[k] for r in ok), 4) for k in (*KEYS, "total_s", "peak_rss_mb")}
-    if all("baseline_tsdf" in r for r in ok):
-        out["baseline_tsdf_fscore"] = round(statistics.median(r["baseline_tsdf"]["fscore"] for r in ok), 4)
+    for name in ("baseline_tsdf", "baseline_colmap"):
+        scores = [r[name]["fscore"] for r in ok if "fscore" in r.get(name, {})]
+        if scores:
+            out[f"{name}_fscore"] = round(statistics.median(scores), 4)
     return out
+
+
+def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[dict]:
+    baselines = not args.no_baseline
+
+    def job(kind: str, seed: int, views: int, row: str = "all", options: dict | None = None, **extra) -> dict:
+        return {
+            "kind": kind,
+            "seed": seed,
+            "views": views,
+            "row": row,
+            "options": options or base,
+            "baselines": baselines,
+            **extra,
+        }
+
+    if args.tiny:
+        return [job("tiny", 0, 4)]
+    if args.ablation:
+        out = []
+        for name in rows_wanted:
+            extra = {"angular_filter": False} if name == "no_angular_filter" else {"ablation": name}
+            out.append({**job("realistic", 7, 20, name, {**base, **extra}), "baselines": False})
+        return out
+    if args.scaling:
+        return [
+            {**job(kind, seed, views, width=w, height=h), "baselines": False}
+            for kind, seed, views, w, h in SCALING
+        ]
+    scenes = EXACT if args.exact else HEADLINE[:1] if args.quick else HEADLINE
+    return [job(kind, seed, views) for kind, seed, views in scenes]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -120,12 +226,17 @@ def main(argv: list[str] | None = None) -> int:
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     mode = p.add_mutually_exclusive_group()
-    mode.add_argument("--quick", action="store_true", help="one scene: seed 7, 20 views")
+    mode.add_argument("--quick", action="store_true", help="one scene: realistic seed 7, 20 views")
+    mode.add_argument(
+        "--exact", action="store_true", help="the toy rooms with exact normals (not a headline)"
+    )
     mode.add_argument("--tiny", action="store_true", help="the tiny scene with the smoke profile")
-    mode.add_argument("--ablation", action="store_true", help="the paper's ablation rows on seed 7")
+    mode.add_argument("--ablation", action="store_true", help="the paper's ablation rows on realistic seed 7")
+    mode.add_argument("--scaling", action="store_true", help="cost against views and image size")
     p.add_argument("--profile", default="fast")
     p.add_argument("--iterations", type=int, default=None, help="override the profile's iterations")
-    p.add_argument("--no-baseline", action="store_true", help="skip the TSDF baseline")
+    p.add_argument("--no-baseline", action="store_true", help="skip the TSDF and COLMAP baselines")
+    p.add_argument("--keep", default=None, help="save every row's meshes and views under this folder")
     p.add_argument(
         "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"
     )
@@ -137,19 +248,13 @@ def main(argv: list[str] | None = None) -> int:
     base = {"profile": "smoke" if args.tiny else args.profile}
     if args.iterations:
         base["iterations"] = args.iterations
-    rows = []
     start = time.perf_counter()
-    if args.tiny:
-        rows.append(run_scene(0, 4, base, "all", baseline=not args.no_baseline, tiny=True))
-    elif args.ablation:
-        for name in rows_wanted:
-            extra = {"angular_filter": False} if name == "no_angular_filter" else {"ablation": name}
-            rows.append(run_scene(7, 20, {**base, **extra}, name, baseline=False))
-    else:
-        for seed, views in HEADLINE[:1] if args.quick else HEADLINE:
-            rows.append(run_scene(seed, views, base, "all", baseline=not args.no_baseline))
-    mode_name = (
-        "tiny" if args.tiny else "ablation" if args.ablation else "quick" if args.quick else "headline"
+    rows = []
+    for job in _jobs(args, base, rows_wanted):
+        rows.append(run_scene({**job, "keep": str(Path(args.keep).resolve()) if args.keep else None}))
+        print(json.dumps(rows[-1]), file=sys.stderr, flush=True)  # progress, and what a crash would lose
+    mode_name = next(
+        (m for m in ("tiny", "ablation", "scaling", "exact", "quick") if getattr(args, m)), "headline"
     )
     doc = {
         "benchmark": "reconstruct",
@@ -158,6 +263,9 @@ def main(argv: list[str] | None = None) -> int:
         "machine": machine(),
         "scenes": rows,
         "medians": _medians(rows),
+        "by_kind": {
+            k: _medians([r for r in rows if r.get("kind") == k]) for k in sorted({r["kind"] for r in rows})
+        },
         "by_views": {
             v: _medians([r for r in rows if r.get("views") == v]) for v in sorted({r["views"] for r in rows})
         },
@@ -166,6 +274,11 @@ def main(argv: list[str] | None = None) -> int:
     }
     if args.ablation:
         doc["table"] = {r["row"]: r.get("fscore") for r in rows}
+    if args.scaling:
+        doc["table"] = [
+            {k: r.get(k) for k in ("kind", "views", "resolution", "total_s", "peak_rss_mb", "seconds")}
+            for r in rows
+        ]
     print(json.dumps(doc, indent=1))
     return 0
 

@@ -16,3 +16,6 @@ def test_reconstruct_benchmark_tiny_mode(capsys):
     assert 0 <= row["fscore"] <= 1 and row["peak_rss_mb"] > 0
     assert set(row["seconds"]) == {"input", "sampling", "matches", "priors", "training", "mesh", "metrics"}
     assert "fscore" in row["baseline_tsdf"] and doc["medians"]["fscore"] == row["fscore"]
+    # COLMAP runs (or says why not); 32 x 32 images give SIFT too little to triangulate, so F is 0
+    assert "fscore" in row["baseline_colmap"] or "bench" in row["baseline_colmap"]["error"]
+    assert row["range_m"][1] > 2.0 and row["kind"] == "tiny" and doc["by_kind"]["tiny"]

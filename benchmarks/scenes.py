@@ -1,0 +1,133 @@
+"""The benchmark's scenes as a user captures them, and one evaluation for every row of a scene.
+
+- ``realistic`` toy rooms: ``sparis toy --realistic`` (exposure, white balance, vignetting, motion blur,
+  noise, JPEG 85, SLAM-like pose errors); the method sees images and noisy poses only; evaluation
+  uses the true poses and the exact depth's range (``eval/``).
+- ``exact`` toy rooms: the unit-test mode (exact normals and depth as inputs, perfect poses); kept
+  for comparison with earlier figures, labelled so, never a headline.
+- ``cabinet``: the real TUM RGB-D capture in ``tests/fixtures/tum-fr3-cabinet`` (58 frames, RGB only
+  as input); GT: a TSDF of all 58 sensor depths (``sparis fuse``: 2 cm voxels, 6 cm truncation,
+  readings 0.3-4 m, seen by >= 3 frames), evaluated within that 4 m range.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
+
+CABINET = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "tum-fr3-cabinet"
+#: The cabinet GT's fusion range: beyond 4 m it holds nothing trustworthy, so nothing beyond counts.
+CABINET_FAR = 4.0
+KEYS = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1")
+
+
+@dataclass
+class Scene:
+    """A prepared benchmark scene: what the method gets (``dataset``, ``views`` to keep) and what the
+    evaluation uses (``gt_mesh``, the true cameras of every input frame by name, the depth range)."""
+
+    name: str
+    dataset: Path
+    gt_mesh: Path
+    names: list[str]
+    K: np.ndarray
+    c2w: np.ndarray
+    width: int
+    height: int
+    far: float
+    range_source: str
+    views: int | None = None  #: views the job keeps (coverage sampling); None: all
+
+    def cameras(self, selected_names: list[str]) -> Cameras:
+        where = {n: i for i, n in enumerate(self.names)}
+        idx = [where[n] for n in selected_names]
+        return Cameras(self.K[idx], self.c2w[idx], self.width, self.height)
+
+    def evaluate(self, mesh: trimesh.Trimesh, selected_names: list[str]) -> dict:
+        """The F-score family of ``mesh`` (world frame, metres) seen by the selected views' true cameras."""
+        gt = trimesh.load(self.gt_mesh, force="mesh", process=False)
+        config = EvalConfig(far=self.far, range_source=self.range_source)
+        values = evaluate_meshes(mesh, gt, self.cameras(selected_names), config)
+        # an empty mesh has infinite distances: null in the JSON, not the non-standard Infinity
+        finite = {k: round(float(values[k]), 4) if np.isfinite(values[k]) else None for k in KEYS}
+        return {**finite, "range_m": values["range_m"]}
+
+
+def toy_scene(
+    folder: Path,
+    seed: int,
+    views: int,
+    realistic: bool,
+    width: int = 624,
+    height: int = 468,
+    tiny: bool = False,
+) -> Scene:
+    """Write a toy room (``tiny``: the test scene) into ``folder`` and describe it (``realistic``: as a
+    phone captures it)."""
+    from sparis.data.evaluation import read_eval
+    from sparis.data.toy.capture import CaptureEffects
+    from sparis.data.toy.export import write_toy_dataset
+    from sparis.data.toy.scene import make_room, make_tiny
+    from sparis.metrics.evaluate import sensor_range
+
+    effects = CaptureEffects.realistic(seed=seed) if realistic else None
+    room = make_tiny(views=views) if tiny else make_room(seed=seed, views=views, width=width, height=height)
+    ds = write_toy_dataset(room, folder, effects)
+    width, height = room.width, room.height
+    if realistic:
+        ev = read_eval(folder / "eval")
+        names, K, c2w, depth = [f.name for f in ev.frames], ev.K, ev.c2w, ev.depth_maps()
+    else:
+        names = [f.name for f in ds.frames]
+        K, c2w = np.stack([f.K for f in ds.frames]), np.stack([f.c2w for f in ds.frames])
+        depth = [np.load(folder / str(f.depth)) for f in ds.frames]
+    far = sensor_range(depth or [])
+    assert far is not None
+    kind = "realistic" if realistic else "exact normals"
+    return Scene(
+        f"toy {'tiny' if tiny else f'seed {seed}'}, {views} views, {width}x{height}, {kind}",
+        folder,
+        folder / "gt_mesh.ply",
+        names,
+        K,
+        c2w,
+        width,
+        height,
+        round(far, 3),
+        "the exact depth's range (99.9th percentile)",
+    )
+
+
+def cabinet_scene(folder: Path, views: int = 20) -> Scene:
+    """The cabinet as RGB only (a copy of its transforms.json without depth, the images linked)."""
+    from sparis.data.importers import load_dataset
+
+    doc = json.loads((CABINET / "transforms.json").read_text())
+    for frame in doc["frames"]:
+        frame.pop("depth_file_path", None)
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "transforms.json").write_text(json.dumps(doc))
+    if not (folder / "images").exists():
+        (folder / "images").symlink_to(CABINET / "images")
+    shutil.copyfile(CABINET / "gt_mesh.ply", folder / "gt_mesh.ply")
+    ds = load_dataset(folder)
+    return Scene(
+        f"tum-fr3-cabinet, {views} views",
+        folder,
+        folder / "gt_mesh.ply",
+        [f.name for f in ds.frames],
+        np.stack([f.K for f in ds.frames]),
+        np.stack([f.c2w for f in ds.frames]),
+        ds.frames[0].width,
+        ds.frames[0].height,
+        CABINET_FAR,
+        "the GT's fusion range (sensor readings 0.3-4 m)",
+        views=views,
+    )
