@@ -41,8 +41,10 @@ bench: setup
 	$(BIN)/python -m benchmarks.training
 	$(BIN)/python -m benchmarks.service
 	$(BIN)/python -m benchmarks.reconstruct
+	$(BIN)/python -m benchmarks.reconstruct --exact
+	$(BIN)/python -m benchmarks.reconstruct --scaling
 
-# one reconstruction scene (about 15 minutes on 2 cores), for iterating
+# one reconstruction scene (a realistic room: about 10 minutes on 2 cores), for iterating
 bench-quick: setup
 	$(BIN)/python -m benchmarks.reconstruct --quick
 

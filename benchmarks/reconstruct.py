@@ -218,6 +218,8 @@ def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[
             for kind, seed, views, w, h in SCALING
         ]
     scenes = EXACT if args.exact else HEADLINE[:1] if args.quick else HEADLINE
+    if args.only:
+        scenes = [s for s in scenes if s[0] == args.only]
     return [job(kind, seed, views) for kind, seed, views in scenes]
 
 
@@ -236,6 +238,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--profile", default="fast")
     p.add_argument("--iterations", type=int, default=None, help="override the profile's iterations")
     p.add_argument("--no-baseline", action="store_true", help="skip the TSDF and COLMAP baselines")
+    p.add_argument("--only", default=None, help="headline: only the scenes of this kind (realistic, cabinet)")
     p.add_argument("--keep", default=None, help="save every row's meshes and views under this folder")
     p.add_argument(
         "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"

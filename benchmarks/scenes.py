@@ -114,8 +114,8 @@ def cabinet_scene(folder: Path, views: int = 20) -> Scene:
         frame.pop("depth_file_path", None)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "transforms.json").write_text(json.dumps(doc))
-    if not (folder / "images").exists():
-        (folder / "images").symlink_to(CABINET / "images")
+    # a copy, not a link: the importers refuse paths that resolve outside the dataset folder
+    shutil.copytree(CABINET / "images", folder / "images", dirs_exist_ok=True)
     shutil.copyfile(CABINET / "gt_mesh.ply", folder / "gt_mesh.ply")
     ds = load_dataset(folder)
     return Scene(

@@ -22,7 +22,7 @@ import numpy as np
 
 from sparis.data.dataset import parse_matrix
 from sparis.data.errors import DatasetError, resolve_inside
-from sparis.data.formats.native import load_json
+from sparis.data.formats.native import frame_entries, load_json
 
 FOLDER = "eval"
 FILENAME = "cameras.json"
@@ -122,7 +122,7 @@ def read_eval(root: Path) -> EvalData:
     if doc.get("format") != FORMAT:
         raise DatasetError("invalid_field", f"expected format {FORMAT!r}", file=path, field="format")
     frames = []
-    for i, f in enumerate(doc.get("frames") or []):
+    for i, f in enumerate(frame_entries(doc, path)):
         where = f"frames[{i}]"
         try:
             name, width, height = str(f["name"]), int(f["width"]), int(f["height"])

@@ -118,3 +118,18 @@ def test_cli_toy_realistic_switches(tmp_path, capsys):
     assert np.allclose(np.stack([f.c2w for f in ds.frames]), read_eval(out / "eval").c2w)
     assert main(["toy", str(tmp_path / "x"), "--tiny", "--no-blur"]) == 2
     assert "--realistic" in capsys.readouterr().err
+
+
+def test_eval_folder_errors_name_the_file_and_field(tmp_path):
+    from sparis.data.errors import DatasetError
+
+    (tmp_path / "cameras.json").write_text(json.dumps({"format": "other", "frames": []}))
+    assert not is_eval_folder(tmp_path)
+    with pytest.raises(DatasetError) as err:
+        read_eval(tmp_path)
+    assert err.value.field == "format" and "cameras.json" in str(err.value)
+    doc = {"format": "sparis-evaluation", "frames": [{"name": "a", "width": 4, "height": 4, "K": [[1]]}]}
+    (tmp_path / "cameras.json").write_text(json.dumps(doc))
+    with pytest.raises(DatasetError) as err:
+        read_eval(tmp_path)
+    assert err.value.field == "frames[0].K"
