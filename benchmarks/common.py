@@ -14,6 +14,7 @@ from sparis.data.sampling import SamplingConfig
 from sparis.data.toy.export import write_toy_dataset
 from sparis.data.toy.scene import make_room
 from sparis.pipeline.ingest import run_input
+from sparis.pipeline.stages import NAMES
 from sparis.pipeline.views import run_sampling
 
 
@@ -30,7 +31,7 @@ def machine() -> dict:
 def toy_bundle(folder: Path, seed: int, views: int, width: int = 624, height: int = 468) -> Bundle:
     """Generate a toy room and bundle it with all its views (not timed by the callers)."""
     write_toy_dataset(make_room(seed=seed, views=views, width=width, height=height), folder / "data")
-    bundle = Bundle.create(folder / "scene.zarr", overwrite=True)
+    bundle = Bundle.create(folder / "scene.zarr", stages=NAMES, overwrite=True)
     run_input(bundle, load_dataset(folder / "data"))
     run_sampling(bundle, SamplingConfig())
     return bundle

@@ -18,6 +18,7 @@ from pathlib import Path
 from benchmarks.common import machine, toy_bundle
 from sparis.pipeline.priors import run_matches, run_priors
 from sparis.priors.build import PriorConfig
+from sparis.priors.codec import match_info, prior_info
 from sparis.priors.matching import MatcherConfig
 
 
@@ -45,13 +46,13 @@ def main() -> None:
                 run_matches(bundle, config)
                 summary = run_priors(bundle, config)
                 times.append(time.perf_counter() - start)
-            stats = bundle.group["priors"].attrs["view_stats"]
+            stats = prior_info(bundle)["view_stats"]
             scenes.append(
                 {
                     "seed": seed,
                     "seconds_median": round(statistics.median(times), 2),
                     "seconds_runs": [round(t, 2) for t in times],
-                    "pairs_matched": len(bundle.group["matches"].attrs["pair_stats"]),
+                    "pairs_matched": len(match_info(bundle)["pair_stats"]),
                     **{k: (round(v, 5) if isinstance(v, float) else v) for k, v in summary.items()},
                     "sources": {str(r["view"]): r["source"] for r in stats},
                 }

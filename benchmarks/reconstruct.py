@@ -88,11 +88,11 @@ def _tsdf_baseline(job: dict, bundle, scene, names: list[str]) -> dict:
     import numpy as np
 
     from sparis.mesh.fusion import prior_tsdf, tsdf_mesh
-    from sparis.pipeline.priors import read_priors
     from sparis.priors.build import view_points_world
+    from sparis.priors.codec import read_priors
 
     w, h = bundle.image_size
-    priors = [p for p in read_priors(bundle) if len(p.depth)]
+    priors = [p for p in read_priors(bundle).triangulated.values() if len(p.depth)]
     if not priors:
         return {"error": "no priors"}
     views = [p.view for p in priors]
@@ -114,7 +114,7 @@ def _colmap_baseline(job: dict, bundle, scene, names: list[str]) -> dict:
     except ImportError as err:  # pragma: no cover - the bench extra is missing
         return {"error": f"{err} (pip install -e '.[bench]')"}
     sel = bundle.sampling().selected
-    files = bundle.group["input"].attrs["files"]
+    files = bundle.files
     images = [scene.dataset / files[v] for v in sel]
     w, h = bundle.image_size
     try:
@@ -220,6 +220,8 @@ def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[
     scenes = EXACT if args.exact else HEADLINE[:1] if args.quick else HEADLINE
     if args.only:
         scenes = [s for s in scenes if s[0] == args.only]
+    if args.views:
+        scenes = [s for s in scenes if s[2] == args.views]
     return [job(kind, seed, views) for kind, seed, views in scenes]
 
 
@@ -239,6 +241,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--iterations", type=int, default=None, help="override the profile's iterations")
     p.add_argument("--no-baseline", action="store_true", help="skip the TSDF and COLMAP baselines")
     p.add_argument("--only", default=None, help="headline: only the scenes of this kind (realistic, cabinet)")
+    p.add_argument("--views", type=int, default=None, help="headline: only the scenes with this many views")
     p.add_argument("--keep", default=None, help="save every row's meshes and views under this folder")
     p.add_argument(
         "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"

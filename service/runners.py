@@ -26,8 +26,8 @@ class PipelineRunner:
         from sparis.data.bundle import Bundle, BundleError
         from sparis.data.errors import DatasetError
         from sparis.engine.trainer import Cancelled, Progress
+        from sparis.mesh.codec import export_mesh, read_mesh
         from sparis.pipeline.options import OptionError, parse_options
-        from sparis.pipeline.reconstruct import bundle_mesh, export_mesh
         from sparis.pipeline.run import reconstruct
         from sparis.priors.matching import MatcherUnavailable
 
@@ -64,7 +64,7 @@ class PipelineRunner:
                 started=ctx.started,
                 should_stop=ctx.cancelled,
             )
-            mesh = bundle_mesh(Bundle.open(scene))
+            mesh = read_mesh(Bundle.open(scene))
             for fmt in MESH_FORMATS[1:]:
                 export_mesh(mesh, ctx.output_dir / f"mesh.{fmt}")
         except Cancelled:

@@ -17,19 +17,12 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+from sparis.pipeline.stages import NAMES, WEIGHTS
+
 STATUSES = ("uploading", "queued", "running", "succeeded", "failed", "canceled")
 TERMINAL = ("succeeded", "failed", "canceled")
-#: Fraction of a whole job each stage takes (``fast`` profile on CPU, measured); drives overall progress.
-STAGE_WEIGHTS = {
-    "input": 0.02,
-    "sampling": 0.01,
-    "matches": 0.06,
-    "priors": 0.02,
-    "training": 0.80,
-    "mesh": 0.06,
-    "metrics": 0.03,
-}
-STAGES = tuple(STAGE_WEIGHTS)
+#: The pipeline's stages in order, and the fraction of a whole job each takes (the stage registry).
+STAGES, STAGE_WEIGHTS = NAMES, WEIGHTS
 
 #: Schema migrations, applied in order; a database records the last one it has.
 MIGRATIONS: list[str] = [

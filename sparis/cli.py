@@ -81,13 +81,14 @@ def _cmd_bundle(args: argparse.Namespace) -> int:
     from sparis.data.importers import load_dataset
     from sparis.data.sampling import SamplingConfig
     from sparis.pipeline.ingest import run_input
+    from sparis.pipeline.stages import NAMES
     from sparis.pipeline.views import run_sampling
 
     options = {"model": args.colmap_model} if args.colmap_model is not None else {}
     method = args.sampling or ("coverage" if args.views else "all")
     try:
         dataset = load_dataset(Path(args.input), format=args.format, **options)
-        bundle = Bundle.create(args.output, overwrite=args.overwrite)
+        bundle = Bundle.create(args.output, stages=NAMES, overwrite=args.overwrite)
         run_input(bundle, dataset, gt_mesh=Path(args.gt_mesh) if args.gt_mesh else None)
         run_sampling(bundle, SamplingConfig(method=method, views=args.views))
     except (DatasetError, BundleError) as err:
@@ -100,9 +101,13 @@ def _cmd_bundle(args: argparse.Namespace) -> int:
 
 def _cmd_info(args: argparse.Namespace) -> int:
     from sparis.data.bundle import Bundle, BundleError
+    from sparis.metrics.codec import read_metrics
 
     try:
-        summary = Bundle.open(args.bundle).summary()
+        bundle = Bundle.open(args.bundle)
+        summary = bundle.summary()
+        if metrics := read_metrics(bundle):
+            summary["metrics"] = metrics
     except BundleError as err:
         raise CliError(str(err)) from None
     if args.json:
@@ -127,6 +132,7 @@ def _cmd_priors(args: argparse.Namespace) -> int:
     from sparis.data.bundle import Bundle, BundleError
     from sparis.pipeline.priors import export_prior_points, run_matches, run_priors
     from sparis.priors.build import PriorConfig
+    from sparis.priors.codec import prior_info
     from sparis.priors.matching import MatcherConfig, MatcherUnavailable
 
     matcher = MatcherConfig(
@@ -150,7 +156,7 @@ def _cmd_priors(args: argparse.Namespace) -> int:
             export_prior_points(bundle, Path(args.export_points))
     except (BundleError, MatcherUnavailable) as err:
         raise CliError(str(err)) from None
-    stats: list[dict] = list(bundle.group["priors"].attrs["view_stats"])  # type: ignore[arg-type]
+    stats: list[dict] = list(prior_info(bundle)["view_stats"])
     if args.json:
         print(json.dumps({"summary": summary, "views": stats}))
         return 0
@@ -342,16 +348,16 @@ def _cmd_mesh(args: argparse.Namespace) -> int:
     import dataclasses
 
     from sparis.data.bundle import Bundle, BundleError
-    from sparis.engine.config import ReconstructionConfig
-    from sparis.pipeline.reconstruct import export_mesh, extract_world_mesh
-    from sparis.pipeline.run import JobOptions, configs
+    from sparis.engine.checkpoint import stored_config
+    from sparis.mesh.codec import export_mesh
+    from sparis.pipeline.reconstruct import extract_world_mesh
 
     try:
         bundle = Bundle.open(args.bundle)
-        bundle.require("training")
+        # the network's shape and the scene box are the training's: read its config, never retype it
+        recon = stored_config(bundle, device=args.device)
     except BundleError as err:
         raise CliError(str(err)) from None
-    recon: ReconstructionConfig = configs(JobOptions(profile=args.profile))[2]
     recon = dataclasses.replace(recon, mesh=dataclasses.replace(recon.mesh, resolution=args.resolution))
     out = Path(args.output or Path(args.bundle).with_name(f"mesh.{args.format}"))
     mesh = extract_world_mesh(bundle, recon)
@@ -519,12 +525,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     mesh.add_argument("--format", choices=["ply", "obj", "glb"], default="ply", help="mesh file format")
     mesh.add_argument("--output", default=None, help="mesh file (default: beside the bundle)")
-    mesh.add_argument(
-        "--profile",
-        choices=["smoke", "fast", "paper"],
-        default="fast",
-        help="the profile the bundle was trained with",
-    )
+    mesh.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
     mesh.set_defaults(run=_cmd_mesh)
 
     info = sub.add_parser("info", help="summarise a scene bundle")

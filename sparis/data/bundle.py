@@ -2,23 +2,27 @@
 
 Schema (``docs/bundle.md`` describes every field)::
 
-    SCENE.zarr/            attrs: schema_version, conventions, stages, source, options, normalisation
+    SCENE.zarr/            attrs: schema_version, conventions, stage_order, stages, source, options,
+                           normalisation
       input/               stage "input": rgb (V, H, W, 3) u8, K (V, 3, 3), c2w (V, 4, 4), optional depth,
                            normals, mask, gt_vertices, gt_faces; attrs: names, width, height, ...
       sampling/            stage "sampling": selected (K,), scores (K,), partner (K,), overlap (V, V)
-      matches/, priors/, training/, mesh/, metrics/   later stages
+      matches/, priors/, training/, mesh/, metrics/   later stages (each read and written by one codec)
 
 A stage writes only its own group and marks itself complete last (``with bundle.stage(name) as group``):
-a crash mid-stage leaves earlier stages intact, and re-running the stage starts its group afresh.
+a crash mid-stage leaves earlier stages intact, and re-running the stage starts its group afresh. The
+stages and their order are data: the creator passes them (the pipeline's registry,
+``sparis.pipeline.stages``) and the bundle keeps them in ``stage_order``.
 Bundles open from a local path, an fsspec URL (``memory://``, ``s3://``, ...) or a ``.zip`` export.
 """
 
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import datetime as dt
 import zipfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal, cast
@@ -30,9 +34,8 @@ import zarr.storage
 
 from sparis.geometry import conventions
 
-SCHEMA_VERSION = 1
-#: Pipeline stages in order; each owns the bundle group of the same name.
-STAGES = ("input", "sampling", "matches", "priors", "training", "mesh", "metrics")
+#: 2: the stage order is stored in the bundle; plane priors and the training's config are stored.
+SCHEMA_VERSION = 2
 CONVENTIONS = {
     "units": conventions.UNITS,
     "camera_axes": conventions.CAMERA_AXES,
@@ -93,16 +96,29 @@ class Bundle:
     # --- opening -----------------------------------------------------------------------------------
 
     @classmethod
-    def create(cls, url: str | Path, overwrite: bool = False, storage_options: dict | None = None) -> Bundle:
-        """Create an empty bundle (refuses to replace an existing one unless ``overwrite``).
+    def create(
+        cls,
+        url: str | Path,
+        stages: Sequence[str],
+        overwrite: bool = False,
+        storage_options: dict | None = None,
+    ) -> Bundle:
+        """Create an empty bundle whose groups are ``stages``, in run order (a later stage depends on the
+        earlier ones); refuses to replace an existing bundle unless ``overwrite``.
         ``storage_options`` go to fsspec for a URL (s3: ``endpoint_url``, ``key``, ``secret``...)."""
         url = str(url)
+        if not stages or len(set(stages)) != len(stages):
+            raise ValueError(f"stages must be distinct names, got {list(stages)}")
         if not overwrite and _exists(url, storage_options):
             raise BundleError(f"{url}: a bundle already exists (pass overwrite to replace it)")
         group = zarr.open_group(url, mode="w", storage_options=_options(url, storage_options))
-        group.attrs.update(
-            cast(Any, {"schema_version": SCHEMA_VERSION, "conventions": CONVENTIONS, "stages": {}})
-        )
+        attrs = {
+            "schema_version": SCHEMA_VERSION,
+            "conventions": CONVENTIONS,
+            "stage_order": list(stages),
+            "stages": {},
+        }
+        group.attrs.update(cast(Any, attrs))
         return cls(group, url)
 
     @classmethod
@@ -129,6 +145,17 @@ class Bundle:
     # --- stages ------------------------------------------------------------------------------------
 
     @property
+    def stage_order(self) -> tuple[str, ...]:
+        """The bundle's stages in run order."""
+        return tuple(_attr(self.group, "stage_order", ()))
+
+    def _later(self, name: str, inclusive: bool = False) -> tuple[str, ...]:
+        order = self.stage_order
+        if name not in order:
+            raise ValueError(f"unknown stage {name!r}; stages are {order}")
+        return order[order.index(name) + (0 if inclusive else 1) :]
+
+    @property
     def stages(self) -> dict[str, dict[str, Any]]:
         return dict(_attr(self.group, "stages", {}))
 
@@ -151,12 +178,10 @@ class Bundle:
         Later stages depend on this one, so they are marked stale (their records removed) when it re-runs.
         With ``resume``, an interrupted (``running``) stage keeps what it wrote (training checkpoints).
         """
-        if name not in STAGES:
-            raise ValueError(f"unknown stage {name!r}; stages are {STAGES}")
+        later = self._later(name)
         keep = resume and self.status(name) == "running" and name in self.group
         if name in self.group and not keep:
             del self.group[name]
-        later = STAGES[STAGES.index(name) + 1 :]
         stages = {k: v for k, v in self.stages.items() if k not in later}
         stages[name] = {"status": "running", "started": _now(), **info}
         self.group.attrs["stages"] = cast(Any, stages)
@@ -169,9 +194,7 @@ class Bundle:
 
     def reset(self, stage: str) -> None:
         """Forget ``stage`` and every later one, so a resumed run redoes them (a restart from a stage)."""
-        if stage not in STAGES:
-            raise ValueError(f"unknown stage {stage!r}; stages are {STAGES}")
-        drop = STAGES[STAGES.index(stage) :]
+        drop = self._later(stage, inclusive=True)
         for name in drop:
             if name in self.group:
                 del self.group[name]
@@ -189,6 +212,11 @@ class Bundle:
     @property
     def names(self) -> list[str]:
         return list(_attr(self.require("input"), "names"))
+
+    @property
+    def files(self) -> list[str]:
+        """Each view's image file, relative to the dataset folder it came from (``source["root"]``)."""
+        return list(_attr(self.require("input"), "files"))
 
     @property
     def num_views(self) -> int:
@@ -255,6 +283,28 @@ class Bundle:
             overlap=np.asarray(_array(g, "overlap")[:]),
         )
 
+    # --- writers of the input and sampling groups (the stages decide what; these store it) ----------
+
+    @contextlib.contextmanager
+    def write_input(self, views: int, width: int, height: int) -> Iterator[InputWriter]:
+        """Stage ``input``: store views one at a time (``rgb`` is chunked per view), then the rest."""
+        with self.stage("input", views=views) as g:
+            yield InputWriter(self, g, views, width, height)
+
+    def write_sampling(
+        self, sampling: Sampling, config: dict[str, Any], world_from_normalised: np.ndarray
+    ) -> None:
+        """Stage ``sampling``: the chosen views, their scores and the scene normalisation they fix."""
+        with self.stage("sampling", method=sampling.method) as g:
+            for name in ("selected", "scores", "partner", "overlap"):
+                write_array(g, name, getattr(sampling, name))
+            g.attrs.update({"method": sampling.method, "config": config})
+            self.group.attrs["normalisation"] = {
+                "world_from_normalised": np.asarray(world_from_normalised).tolist(),
+                "scale": float(1.0 / world_from_normalised[0, 0]),
+                "from": "camera centres of the selected views (MonoSDF)",
+            }
+
     # --- export ------------------------------------------------------------------------------------
 
     def export_zip(self, path: str | Path) -> Path:
@@ -270,7 +320,7 @@ class Bundle:
     def summary(self) -> dict[str, Any]:
         """A plain-data summary for humans and the service (views, resolution, stages, metrics)."""
         out: dict[str, Any] = {"url": self.url, "schema_version": SCHEMA_VERSION, "stages": {}}
-        for name in STAGES:
+        for name in self.stage_order:
             out["stages"][name] = self.status(name)
         if self.is_complete("input"):
             out["views"] = self.num_views
@@ -281,9 +331,38 @@ class Bundle:
         if self.is_complete("sampling"):
             s = self.sampling()
             out["sampling"] = {"method": s.method, "selected": s.selected.tolist()}
-        if self.is_complete("metrics"):
-            out["metrics"] = dict(_attr(self.require("metrics"), "values", {}))
         return out
+
+
+class InputWriter:
+    """Stores what the input stage decodes (:meth:`Bundle.write_input`)."""
+
+    def __init__(self, bundle: Bundle, group: zarr.Group, views: int, width: int, height: int):
+        self.bundle, self.group = bundle, group
+        self.rgb = group.create_array(
+            "rgb", shape=(views, height, width, 3), dtype="uint8", chunks=(1, height, width, 3)
+        )
+
+    def image(self, view: int, rgb: np.ndarray) -> None:
+        """``(H, W, 3)`` uint8 of one view, undistorted."""
+        self.rgb[view] = rgb
+
+    def extra(self, name: str, maps: np.ndarray) -> None:
+        """``(V, H, W[, C])`` optional per-view maps: ``depth`` (z, metres), ``normals``, ``mask``."""
+        write_array(self.group, name, maps, per_view=True)
+
+    def cameras(self, K: np.ndarray, c2w: np.ndarray) -> None:
+        write_array(self.group, "K", K)
+        write_array(self.group, "c2w", c2w)
+
+    def gt_mesh(self, vertices: np.ndarray, faces: np.ndarray) -> None:
+        write_array(self.group, "gt_vertices", np.asarray(vertices, dtype=np.float64))
+        write_array(self.group, "gt_faces", np.asarray(faces, dtype=np.int64))
+
+    def describe(self, attrs: dict[str, Any], source: dict[str, Any]) -> None:
+        """The views' names, files, size (``names``, ``files``, ``width``, ``height``, ...) and the source."""
+        self.group.attrs.update(cast(Any, attrs))
+        self.bundle.group.attrs["source"] = cast(Any, source)
 
 
 def _options(url: str, storage_options: dict | None) -> dict | None:
@@ -304,3 +383,39 @@ def write_array(group: zarr.Group, name: str, data: np.ndarray, per_view: bool =
     if data.size == 0:  # zarr cannot chunk an empty axis automatically
         return group.create_array(name, data=data, chunks=tuple(max(1, n) for n in data.shape))
     return group.create_array(name, data=data)
+
+
+def write_records(group: zarr.Group, records: Sequence[Any]) -> None:
+    """Store dataclass records (one per view) as columns: a scalar field (int, float, bool) becomes one
+    ``(R,)`` array; an array field is concatenated over the records with ``<name>.offsets`` ``(R + 1,)``.
+    Other fields (dicts, lists) are not stored; they must have defaults for :func:`read_records`."""
+    if not records:
+        group.attrs["records"] = 0
+        return
+    for f in dataclasses.fields(records[0]):
+        values = [getattr(r, f.name) for r in records]
+        if isinstance(values[0], np.ndarray):
+            counts = [len(v) for v in values]
+            write_array(group, f"{f.name}.offsets", np.concatenate([[0], np.cumsum(counts)]).astype(np.int64))
+            write_array(group, f.name, np.concatenate(values))
+        elif isinstance(values[0], bool | int | float | np.generic):
+            write_array(group, f.name, np.asarray(values))
+    group.attrs["records"] = len(records)
+
+
+def read_records(group: zarr.Group, cls: type) -> list[Any]:
+    """The records :func:`write_records` stored, as instances of the dataclass ``cls``."""
+    count = int(_attr(group, "records", 0))
+    if count == 0:
+        return []
+    columns: dict[str, list[Any]] = {}
+    for f in dataclasses.fields(cls):
+        if f.name not in group:
+            continue
+        data = read_array(group, f.name)
+        if f"{f.name}.offsets" in group:
+            off = read_array(group, f"{f.name}.offsets")
+            columns[f.name] = [data[off[i] : off[i + 1]] for i in range(count)]
+        else:
+            columns[f.name] = data.tolist()
+    return [cls(**{k: v[i] for k, v in columns.items()}) for i in range(count)]

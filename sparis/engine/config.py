@@ -3,14 +3,15 @@
 from __future__ import annotations
 
 import dataclasses
+import typing
 from dataclasses import dataclass, replace
+from typing import Any
 
 from sparis.engine.warmstart import WarmStartConfig
 from sparis.fields.encoding import GridConfig
 from sparis.fields.sdf import FieldConfig
 from sparis.models.losses import LossConfig
 from sparis.models.surface import RenderConfig
-from sparis.priors.planes import PlaneConfig
 
 
 @dataclass(frozen=True)
@@ -51,7 +52,6 @@ class ReconstructionConfig:
     loss: LossConfig = dataclasses.field(default_factory=LossConfig)  #: loss weights and variants
     train: TrainConfig = dataclasses.field(default_factory=TrainConfig)  #: schedule
     warm_start: WarmStartConfig = dataclasses.field(default_factory=WarmStartConfig)  #: fit to priors first
-    planes: PlaneConfig = dataclasses.field(default_factory=PlaneConfig)  #: plane priors (with loss.plane)
     mesh: MeshConfig = dataclasses.field(default_factory=MeshConfig)  #: extraction
 
 
@@ -125,3 +125,19 @@ def profile(name: str, ablation: str | None = None) -> ReconstructionConfig:
 
 def to_dict(config: ReconstructionConfig) -> dict:
     return dataclasses.asdict(config)
+
+
+def from_dict(data: dict, cls: type = ReconstructionConfig) -> Any:
+    """The config :func:`to_dict` wrote (nested dataclasses of plain values). Keys this version does
+    not know are refused, so a bundle from another version never trains with half its settings."""
+    hints = typing.get_type_hints(cls)
+    names = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(data) - names)
+    if unknown:
+        raise ValueError(f"{cls.__name__}: unknown fields {unknown}")
+    values = {}
+    for name, value in data.items():
+        kind = hints[name]
+        nested = isinstance(kind, type) and dataclasses.is_dataclass(kind)
+        values[name] = from_dict(value, kind) if nested else value
+    return cls(**values)

@@ -6,13 +6,13 @@ from __future__ import annotations
 import io
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 import torch
-import zarr
 
-from sparis.data.bundle import Bundle, read_array, read_attr, write_array
+from sparis.data.bundle import Bundle
+from sparis.engine.checkpoint import TrainingRecord, model_state, training_stage
 from sparis.engine.config import ReconstructionConfig
 from sparis.engine.optim import grid_adam
 from sparis.engine.warmstart import fit_targets, warm_start
@@ -21,9 +21,7 @@ from sparis.geometry.transforms import transform_points
 from sparis.models.batch import Key
 from sparis.models.losses import surface_points, total_loss
 from sparis.models.surface import SurfaceModel
-from sparis.pipeline.priors import read_priors
-from sparis.priors.build import ViewPriors
-from sparis.priors.planes import PlanePriors, view_plane_priors
+from sparis.priors.codec import PriorSet, read_priors
 
 
 @dataclass
@@ -69,27 +67,23 @@ class Trainer:
         self.c2w = torch.as_tensor(bundle.c2w, dtype=torch.float32, device=dev)
         self.width, self.height = bundle.image_size
         self.images = {v: torch.as_tensor(bundle.image(v), device=dev).float().div(255.0) for v in self.views}
-        camera_normals = self._normal_maps()
-        self.normals = self._world_normals(camera_normals)
-        self.priors = {p.view: p for p in read_priors(bundle)} if bundle.is_complete("priors") else {}
-        self.planes = self._plane_priors(camera_normals)
-        if self.config.planes.drop_off_plane:
-            self.priors = self._without_off_plane(self.priors, self.planes)
+        stored = read_priors(bundle)
+        self.normals = self._world_normals(self._normal_maps(stored))
+        use_planes = config.loss.plane > 0 and config.train.plane_rays > 0
+        prior_set = stored.for_training(use_planes)
+        self.prior_set = prior_set
+        self.priors, self.planes = prior_set.triangulated, prior_set.plane
         self.model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(dev)
         self.optim = grid_adam(self.model, config.train.lr, config.train.lr_grid)
         self.base_lrs = [config.train.lr, config.train.lr_grid]
         self.iteration = 0
         self.history: list[dict[str, float]] = []
 
-    def _normal_maps(self) -> dict[int, np.ndarray]:
-        """Camera-frame normal maps: the input's, else the priors stage's ONNX estimates."""
+    def _normal_maps(self, stored: PriorSet) -> dict[int, np.ndarray]:
+        """Camera-frame normal maps: the input's, else the priors stage's estimates."""
         if self.bundle.has_extra("normals"):
             return {v: self.bundle.extra("normals", v) for v in self.views}  # type: ignore[misc]
-        if self.bundle.is_complete("priors") and "normals" in self.bundle.require("priors"):
-            g = self.bundle.require("priors")
-            est = read_array(g, "normals")
-            return {int(v): est[i].astype(np.float32) for i, v in enumerate(read_attr(g, "normal_views"))}
-        return {}
+        return dict(stored.normals)
 
     def _world_normals(self, maps: dict[int, np.ndarray]) -> dict[int, torch.Tensor] | None:
         """The normal maps rotated into the world frame."""
@@ -99,29 +93,6 @@ class Trainer:
         for v, n in maps.items():
             rot = self.c2w[v, :3, :3]
             out[v] = torch.as_tensor(n, dtype=torch.float32, device=self.device) @ rot.T
-        return out
-
-    def _plane_priors(self, maps: dict[int, np.ndarray]) -> dict[int, PlanePriors]:
-        """Plane priors of the views with a normal map and triangulated priors (when the loss uses them)."""
-        if self.config.loss.plane <= 0 or self.config.train.plane_rays <= 0:
-            return {}
-        images = {v: self.images[v].cpu().numpy() for v in self.views if v in maps}
-        return view_plane_priors(
-            list(self.priors.values()), maps, images, self.bundle.K, self.bundle.c2w, self.config.planes
-        )
-
-    @staticmethod
-    def _without_off_plane(
-        priors: dict[int, ViewPriors], planes: dict[int, PlanePriors]
-    ) -> dict[int, ViewPriors]:
-        """The triangulated priors less those inside a plane's region but off its plane (mostly wrong:
-        on seed 8, 75 % are off the GT depth by more than 3 %, against 1 % of those on their plane)."""
-        out = dict(priors)
-        for v, plane in planes.items():
-            if v in out and len(plane.off_plane):
-                keep = np.ones(len(out[v].depth), bool)
-                keep[plane.off_plane] = False
-                out[v] = out[v].subset(keep)
         return out
 
     # --- batches -----------------------------------------------------------------------------------
@@ -254,31 +225,14 @@ class Trainer:
         self.rng.bit_generator.state = state["rng"]
         torch.set_rng_state(state["torch_rng"])
 
-    def save_checkpoint(self, group) -> None:
-        if "checkpoint" in group:
-            del group["checkpoint"]
-        write_array(group, "checkpoint", np.frombuffer(self.state(), dtype=np.uint8))
-        group.attrs.update({"iteration": self.iteration, "history": self.history[-400:]})
+    def save_checkpoint(self, record: TrainingRecord) -> None:
+        record.save(self.state(), self.iteration, self.history)
 
-    def _fusion_priors(self) -> list[ViewPriors]:
-        """The triangulated priors, each view's plane priors appended (pixels and depths), for fusion."""
-        out = []
-        for v, pri in self.priors.items():
-            plane = self.planes.get(v)
-            if plane is not None:
-                pri = replace(
-                    pri,
-                    pixel=np.concatenate([pri.pixel, plane.pixel]),
-                    depth=np.concatenate([pri.depth, plane.depth]),
-                )
-            out.append(pri)
-        return out
-
-    def _warm_start(self, group) -> None:
+    def _warm_start(self, record: TrainingRecord) -> None:
         began = time.perf_counter()
         cfg = self.config.warm_start
         targets = fit_targets(
-            self._fusion_priors(),
+            self.prior_set.depth_points(),
             self.bundle.K,
             self.bundle.c2w,
             self.width,
@@ -298,37 +252,40 @@ class Trainer:
         losses = warm_start(self.model.sdf, targets, cfg, self.config.train.seed, report)
         with torch.no_grad():
             self.model.beta_param.fill_(max(cfg.beta - self.config.render.beta_min, 0.0))
-        group.attrs["warm_start"] = {
-            "iterations": cfg.iterations,
-            "band_voxels": len(targets.band),
-            "free_voxels": len(targets.free),
-            "losses": losses,
-            "seconds": round(time.perf_counter() - began, 2),
-        }
-        self.save_checkpoint(group)
+        record.update(
+            warm_start={
+                "iterations": cfg.iterations,
+                "band_voxels": len(targets.band),
+                "free_voxels": len(targets.free),
+                "losses": losses,
+                "seconds": round(time.perf_counter() - began, 2),
+            }
+        )
+        self.save_checkpoint(record)
 
     # --- the loop ----------------------------------------------------------------------------------
 
     def run(self) -> dict[str, float]:
         """Train to ``iterations`` inside the bundle's ``training`` stage, resuming a checkpoint if any."""
         cfg = self.config.train
-        with self.bundle.stage("training", resume=True, device=str(self.device)) as group:
-            if "checkpoint" in group:
-                self.load(read_array(group, "checkpoint").tobytes())
-                self.history = list(group.attrs.get("history", []))  # type: ignore[arg-type]
+        with training_stage(self.bundle, self.config, str(self.device)) as record:
+            blob = record.checkpoint()
+            if blob is not None:
+                self.load(blob)
+                self.history = record.history
             elif self.config.warm_start.iterations > 0 and self.priors:
-                self._warm_start(group)
+                self._warm_start(record)
             start, first = time.perf_counter(), self.iteration
             last: dict[str, float] = {}
             while self.iteration < cfg.iterations:
                 if self.should_stop is not None and self.should_stop():
-                    self.save_checkpoint(group)
+                    self.save_checkpoint(record)
                     raise Cancelled(f"training cancelled at iteration {self.iteration}")
                 last = self.step()
                 if self.iteration % 10 == 0 or self.iteration == cfg.iterations:
                     self.history.append({"iteration": self.iteration, **last})
                 if self.iteration % cfg.checkpoint_every == 0 or self.iteration == cfg.iterations:
-                    self.save_checkpoint(group)
+                    self.save_checkpoint(record)
                 if self.progress is not None:
                     rate = (time.perf_counter() - start) / max(1, self.iteration - first)
                     self.progress(
@@ -341,19 +298,15 @@ class Trainer:
                             "render",
                         )
                     )
-            group.attrs.update({"final_losses": last, "seconds": round(time.perf_counter() - start, 2)})
+            record.update(final_losses=last, seconds=round(time.perf_counter() - start, 2))
         return last
 
 
 def load_trained(bundle: Bundle, config: ReconstructionConfig) -> SurfaceModel:
-    """The model of a bundle's completed (or interrupted) training stage."""
-    g = bundle.group["training"]
-    assert isinstance(g, zarr.Group)
+    """The model of a bundle's completed (or interrupted) training stage, built from ``config`` (the
+    stage's own, :func:`~sparis.engine.checkpoint.stored_config`, for a finished one)."""
     device = resolve_device(config.train.device)
     model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(device)
-    state = torch.load(
-        io.BytesIO(read_array(g, "checkpoint").tobytes()), map_location=device, weights_only=False
-    )
-    model.load_state_dict(state["model"])
+    model.load_state_dict(model_state(bundle, device))
     model.eval()
     return model

@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import trimesh
 
-from sparis.data.bundle import Bundle, write_array
+from sparis.data.bundle import Bundle
 from sparis.data.dataset import Dataset, Frame
 from sparis.data.errors import DatasetError, resolve_inside
 from sparis.data.formats.normals import read_normal_png
@@ -53,8 +53,7 @@ def run_input(
     """Stage ``input``: decode, undistort and store images, cameras, optional extras and the GT mesh."""
     frames = dataset.frames
     w, h = frames[0].width, frames[0].height
-    with bundle.stage("input", views=len(frames)) as g:
-        rgb = g.create_array("rgb", shape=(len(frames), h, w, 3), dtype="uint8", chunks=(1, h, w, 3))
+    with bundle.write_input(len(frames), w, h) as out:
         extras: dict[str, list[np.ndarray]] = {"depth": [], "normals": [], "mask": []}
         for i, f in enumerate(frames):
             maps = _undistort_maps(f)
@@ -65,7 +64,7 @@ def run_input(
                     f"decoded {img.shape[1]}x{img.shape[0]}, expected {w}x{h}",
                     file=dataset.root / f.image,
                 )
-            rgb[i] = img if maps is None else cv2.remap(img, *maps, cv2.INTER_LINEAR)
+            out.image(i, img if maps is None else cv2.remap(img, *maps, cv2.INTER_LINEAR))
             for kind, reader in (
                 ("depth", lambda p: read_depth(p, dataset.depth_scale)),
                 ("normals", read_normal_png),
@@ -85,9 +84,8 @@ def run_input(
         for kind, arrays in extras.items():
             # An extra is kept only when every view has it, so per-view indexing stays simple.
             if arrays and len(arrays) == len(frames):
-                write_array(g, kind, np.stack(arrays), per_view=True)
-        write_array(g, "K", np.stack([f.K for f in frames]))
-        write_array(g, "c2w", np.stack([f.c2w for f in frames]))
+                out.extra(kind, np.stack(arrays))
+        out.cameras(np.stack([f.K for f in frames]), np.stack([f.c2w for f in frames]))
         mesh_path = (
             gt_mesh
             if gt_mesh is not None
@@ -99,15 +97,14 @@ def run_input(
         )
         if mesh_path is not None:
             mesh = load_mesh(Path(mesh_path))
-            write_array(g, "gt_vertices", np.asarray(mesh.vertices, dtype=np.float64))
-            write_array(g, "gt_faces", np.asarray(mesh.faces, dtype=np.int64))
-        g.attrs.update(
+            out.gt_mesh(mesh.vertices, mesh.faces)
+        out.describe(
             {
                 "names": [f.name for f in frames],
                 "files": [f.image for f in frames],
                 "width": w,
                 "height": h,
                 "undistorted": [f.distortion is not None for f in frames],
-            }
+            },
+            {**dataset.source, "root": str(dataset.root)},
         )
-        bundle.group.attrs["source"] = {**dataset.source, "root": str(dataset.root)}

@@ -1,4 +1,5 @@
-"""Stages ``matches`` and ``priors``: match view pairs, then build the per-view depth (and normal) priors."""
+"""Stages ``matches`` and ``priors``: match view pairs, then build the per-view priors of every kind
+(triangulated depths, estimated normals, plane depths); ``sparis.priors.codec`` stores them."""
 
 from __future__ import annotations
 
@@ -10,9 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from sparis.data.bundle import Bundle, read_array, read_attr, write_array
+from sparis.data.bundle import Bundle
 from sparis.priors.build import (
-    PairMatches,
     PriorConfig,
     ViewPriors,
     build_view_priors,
@@ -21,68 +21,78 @@ from sparis.priors.build import (
     select_pairs,
     view_points_world,
 )
+from sparis.priors.codec import PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
 from sparis.priors.matching import make_matcher
 from sparis.priors.normals import OnnxNormalEstimator
+from sparis.priors.planes import PlaneConfig, PlanePriors, view_plane_priors
 
 
 def run_matches(
     bundle: Bundle, config: PriorConfig, progress: Callable[[int, int], None] | None = None
 ) -> None:
-    """Stage ``matches``: match the selected views' pairs and store them ragged (flat arrays + offsets)."""
+    """Stage ``matches``: match the selected views' pairs and store them (``sparis.priors.codec``)."""
     sampling = bundle.sampling()
     pairs = select_pairs(sampling.selected.tolist(), sampling.overlap, config)
     matcher = make_matcher(config.matcher)
     start = time.perf_counter()
     result = match_pairs(bundle.image, pairs, bundle.K, bundle.c2w, matcher, config, progress)
-    seconds = time.perf_counter() - start
-    with bundle.stage("matches", backend=config.matcher.backend) as g:
-        counts = np.array([len(p.certainty) for p in result], dtype=np.int64)
-        write_array(g, "pairs", np.array([(p.a, p.b) for p in result], dtype=np.int32).reshape(-1, 2))
-        write_array(g, "offsets", np.concatenate([[0], np.cumsum(counts)]).astype(np.int64))
-        write_array(g, "xy_a", _cat([p.xy_a for p in result], (0, 2)))
-        write_array(g, "xy_b", _cat([p.xy_b for p in result], (0, 2)))
-        write_array(g, "certainty", _cat([p.certainty for p in result], (0,)))
-        write_array(g, "weight", _cat([p.weight for p in result], (0,)))
-        g.attrs.update(
-            {
-                "config": asdict(config),
-                "seconds": round(seconds, 3),
-                "pair_stats": [
-                    {"pair": [p.a, p.b], "raw": p.raw, "inliers": len(p.certainty)} for p in result
-                ],
-            }
-        )
-
-
-def _cat(arrays: list[np.ndarray], empty_shape: tuple[int, ...]) -> np.ndarray:
-    return np.concatenate(arrays).astype(np.float32) if arrays else np.zeros(empty_shape, np.float32)
-
-
-def read_matches(bundle: Bundle) -> list[PairMatches]:
-    g = bundle.require("matches")
-    pairs, offsets = read_array(g, "pairs"), read_array(g, "offsets")
-    xy_a, xy_b = read_array(g, "xy_a"), read_array(g, "xy_b")
-    cert, weight = read_array(g, "certainty"), read_array(g, "weight")
-    raw = [s["raw"] for s in read_attr(g, "pair_stats")]
-    out = []
-    for n, (a, b) in enumerate(pairs):
-        s = slice(offsets[n], offsets[n + 1])
-        out.append(PairMatches(int(a), int(b), xy_a[s], xy_b[s], cert[s], weight[s], int(raw[n])))
-    return out
+    seconds = round(time.perf_counter() - start, 3)
+    write_matches(
+        bundle, result, {"backend": config.matcher.backend, "config": asdict(config), "seconds": seconds}
+    )
 
 
 def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = None) -> dict[str, Any]:
     """Stage ``priors``: source views, triangulated depth priors and statistics (vs GT depth if present);
-    normal priors from ``normal_model`` (ONNX) for the selected views when given."""
+    normal priors from ``normal_model`` (ONNX) for the selected views when given; plane priors where a
+    normal map exists (input or estimated) and ``config.planes`` asks for them."""
     views = bundle.sampling().selected.tolist()
     start = time.perf_counter()
     priors = build_view_priors(
         views, read_matches(bundle), bundle.K, bundle.c2w, bundle.world_from_normalised, config
     )
+    estimated: dict[int, np.ndarray] = {}
+    if normal_model is not None:
+        estimator = OnnxNormalEstimator(normal_model)
+        estimated = {v: estimator.estimate(bundle.image(v)).astype(np.float16) for v in views}
+    normal_source = "onnx" if estimated else ("input" if bundle.has_extra("normals") else "none")
+    planes = bundle_plane_priors(bundle, priors, views, estimated, config.planes) if config.planes else {}
     seconds = time.perf_counter() - start
+    stats, errors = _view_stats(bundle, priors, planes)
+    summary = _prior_summary(stats, errors)
+    summary["normal_source"] = normal_source
+    summary["plane_prior_pixels"] = int(sum(len(p.depth) for p in planes.values()))
+    prior_set = PriorSet({p.view: p for p in priors}, planes, estimated)
+    info = {"config": asdict(config), "seconds": round(seconds, 3), "view_stats": stats, "summary": summary}
+    write_priors(bundle, prior_set, info)
+    return summary
+
+
+def bundle_plane_priors(
+    bundle: Bundle,
+    priors: list[ViewPriors],
+    views: list[int],
+    estimated: dict[int, np.ndarray],
+    config: PlaneConfig,
+) -> dict[int, PlanePriors]:
+    """Plane priors of the views with a normal map: the input's, else the estimated ones."""
+    if bundle.has_extra("normals"):
+        maps = {v: bundle.extra("normals", v) for v in views}
+    else:
+        maps = {v: n.astype(np.float32) for v, n in estimated.items()}
+    if not maps:
+        return {}
+    images = {v: bundle.image(v).astype(np.float32) / np.float32(255.0) for v in views if v in maps}
+    return view_plane_priors(priors, maps, images, bundle.K, bundle.c2w, config)  # type: ignore[arg-type]
+
+
+def _view_stats(
+    bundle: Bundle, priors: list[ViewPriors], planes: dict[int, PlanePriors]
+) -> tuple[list[dict[str, Any]], np.ndarray | None]:
+    """One row per view, and the pooled relative errors against GT depth (None without GT depth)."""
     depth = bundle.extra("depth")
-    stats = []
+    stats: list[dict[str, Any]] = []
     pooled: list[np.ndarray] = []
     for p in priors:
         row: dict[str, Any] = {
@@ -91,6 +101,7 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
             "angular_filter_passed": p.passed,
             "score": round(p.score, 6),
             "prior_pixels": len(p.depth),
+            "plane_pixels": len(planes[p.view].depth) if p.view in planes else 0,
             "median_angle_deg": round(float(np.median(p.angle_deg)), 3) if len(p.depth) else None,
             "candidates": {
                 str(k): {"score": round(s, 6), "matches": h} for k, (s, h) in p.candidates.items()
@@ -103,35 +114,7 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
             row["gt_rel_error_median"] = float(np.median(err)) if len(err) else None
             row["gt_rel_error_p90"] = float(np.quantile(err, 0.9)) if len(err) else None
         stats.append(row)
-    with bundle.stage("priors") as g:
-        counts = np.array([len(p.depth) for p in priors], dtype=np.int64)
-        write_array(g, "views", np.array([p.view for p in priors], dtype=np.int64))
-        write_array(g, "source", np.array([p.source for p in priors], dtype=np.int64))
-        write_array(g, "offsets", np.concatenate([[0], np.cumsum(counts)]).astype(np.int64))
-        for name, shape in (
-            ("pixel", (0, 2)),
-            ("pixel_src", (0, 2)),
-            ("depth", (0,)),
-            ("depth_src", (0,)),
-            ("certainty", (0,)),
-            ("weight", (0,)),
-            ("angle_deg", (0,)),
-        ):
-            write_array(g, name, _cat([getattr(p, name) for p in priors], shape))
-        summary = _prior_summary(stats, np.concatenate(pooled) if pooled else None)
-        if normal_model is not None:
-            estimator = OnnxNormalEstimator(normal_model)
-            normals = np.stack([estimator.estimate(bundle.image(v)) for v in views])
-            write_array(g, "normals", normals.astype(np.float16), per_view=True)
-            g.attrs["normal_views"] = views
-        normal_source = (
-            "onnx" if normal_model is not None else ("input" if bundle.has_extra("normals") else "none")
-        )
-        summary["normal_source"] = normal_source
-        g.attrs.update(
-            {"config": asdict(config), "seconds": round(seconds, 3), "view_stats": stats, "summary": summary}
-        )
-    return summary
+    return stats, np.concatenate(pooled) if pooled else None
 
 
 def _prior_summary(stats: list[dict[str, Any]], errors: np.ndarray | None) -> dict[str, Any]:
@@ -151,38 +134,9 @@ def _prior_summary(stats: list[dict[str, Any]], errors: np.ndarray | None) -> di
     return out
 
 
-def read_priors(bundle: Bundle) -> list[ViewPriors]:
-    """The per-view priors stored by :func:`run_priors` (candidates are not kept)."""
-    g = bundle.require("priors")
-    names = ("pixel", "pixel_src", "depth", "depth_src", "certainty", "weight", "angle_deg")
-    arrays = {name: read_array(g, name) for name in names}
-    offsets = read_array(g, "offsets")
-    stats = read_attr(g, "view_stats")
-    out = []
-    for n, (view, source) in enumerate(zip(read_array(g, "views"), read_array(g, "source"), strict=True)):
-        s = slice(offsets[n], offsets[n + 1])
-        part = {k: v[s] for k, v in arrays.items()}
-        out.append(
-            ViewPriors(
-                view=int(view),
-                source=int(source),
-                passed=bool(stats[n]["angular_filter_passed"]),
-                score=float(stats[n]["score"]),
-                pixel=part["pixel"],
-                pixel_src=part["pixel_src"],
-                depth=part["depth"],
-                depth_src=part["depth_src"],
-                certainty=part["certainty"],
-                weight=part["weight"],
-                angle_deg=part["angle_deg"],
-            )
-        )
-    return out
-
-
 def export_prior_points(bundle: Bundle, path: Path) -> Path:
     """Write the priors of a bundle as a PLY of world points (metres) with certainty and weight."""
-    priors = read_priors(bundle)
+    priors = list(read_priors(bundle).triangulated.values())
     K, c2w = bundle.K, bundle.c2w
     points = [view_points_world(p, K, c2w) for p in priors]
     colours = []

@@ -3,23 +3,25 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from pathlib import Path
 
 import numpy as np
 import torch
 import trimesh
 
-from sparis.data.bundle import Bundle, read_array, write_array
-from sparis.engine.config import ReconstructionConfig, to_dict
+from sparis.data.bundle import Bundle
+from sparis.engine.checkpoint import is_trained, resumed_config
+from sparis.engine.config import ReconstructionConfig
 from sparis.engine.trainer import Progress, Trainer, load_trained, resolve_device
+from sparis.mesh.codec import read_mesh, write_mesh
 from sparis.mesh.extract import extract_surface, remove_small_components
 from sparis.mesh.topology import submesh
+from sparis.metrics.codec import write_metrics
 from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes, range_config
 from sparis.metrics.mesh import mesh_statistics
 from sparis.metrics.rendered import RenderMetricsConfig, depth_agreement, psnr, render_pixels
 from sparis.metrics.visibility import visible_faces
-from sparis.pipeline.priors import read_priors
 from sparis.priors.build import view_points_world
+from sparis.priors.codec import read_priors
 
 
 def run_training(
@@ -28,11 +30,9 @@ def run_training(
     progress: Callable[[Progress], None] | None = None,
     should_stop: Callable[[], bool] | None = None,
 ) -> dict[str, float]:
-    """Stage ``training`` (resumes from the last checkpoint of an interrupted run)."""
-    trainer = Trainer(bundle, config, progress, should_stop)
-    losses = trainer.run()
-    bundle.group["training"].attrs["config"] = to_dict(config)
-    return losses
+    """Stage ``training`` (resumes from the last checkpoint of an interrupted run, under its config)."""
+    trainer = Trainer(bundle, resumed_config(bundle, config), progress, should_stop)
+    return trainer.run()
 
 
 #: Fewer prior points than this do not bound the scene well: the whole cube is searched instead.
@@ -42,11 +42,7 @@ MIN_BOX_POINTS = 500
 def _mesh_box(bundle: Bundle, bound: float) -> tuple[np.ndarray, np.ndarray]:
     """Where to look for the surface (normalised frame): around the prior points, inside the cube."""
     to_norm = np.linalg.inv(bundle.world_from_normalised)
-    pts = (
-        [view_points_world(p, bundle.K, bundle.c2w) for p in read_priors(bundle)]
-        if bundle.is_complete("priors")
-        else []
-    )
+    pts = [view_points_world(p, bundle.K, bundle.c2w) for p in read_priors(bundle).triangulated.values()]
     pts = [p for p in pts if len(p)]
     if sum(len(p) for p in pts) < MIN_BOX_POINTS:
         return np.full(3, -bound), np.full(3, bound)
@@ -101,25 +97,8 @@ def _vertex_colours(model, mesh: trimesh.Trimesh, device: torch.device) -> np.nd
 def run_mesh(bundle: Bundle, config: ReconstructionConfig) -> trimesh.Trimesh:
     """Stage ``mesh``: store the extracted mesh (world frame) in the bundle."""
     mesh = extract_world_mesh(bundle, config)
-    with bundle.stage("mesh", resolution=config.mesh.resolution) as g:
-        write_array(g, "vertices", np.asarray(mesh.vertices, dtype=np.float64).reshape(-1, 3))
-        write_array(g, "faces", np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3))
-        visual = mesh.visual
-        has = len(mesh.faces) and isinstance(visual, trimesh.visual.ColorVisuals)
-        colours = visual.vertex_colors if has else np.zeros((len(mesh.vertices), 4), np.uint8)  # type: ignore[union-attr]
-        write_array(g, "colours", np.asarray(colours, dtype=np.uint8).reshape(-1, 4))
-        g.attrs["statistics"] = mesh_statistics(mesh)
+    write_mesh(bundle, mesh, mesh_statistics(mesh), resolution=config.mesh.resolution)
     return mesh
-
-
-def bundle_mesh(bundle: Bundle) -> trimesh.Trimesh:
-    g = bundle.require("mesh")
-    faces = read_array(g, "faces")
-    if len(faces) == 0:
-        return trimesh.Trimesh()
-    return trimesh.Trimesh(
-        read_array(g, "vertices"), faces, vertex_colors=read_array(g, "colours"), process=False
-    )
 
 
 def rendered_metrics(
@@ -154,7 +133,7 @@ def rendered_metrics(
         out = render(v, grid, v if v in selected else selected[0])
         scores.append(psnr(out["rgb"], bundle.image(v)[ys, xs].reshape(-1, 3) / 255.0))
     rendered, prior, weight = [], [], []
-    for p in read_priors(bundle) if bundle.is_complete("priors") else []:
+    for p in read_priors(bundle).triangulated.values():
         if not len(p.depth):
             continue
         sel = rng.choice(len(p.depth), min(cfg.priors_per_view, len(p.depth)), replace=False)
@@ -176,7 +155,7 @@ def run_metrics(
 ) -> dict:
     """Stage ``metrics``: mesh statistics, the GT-free rendering metrics when ``recon`` (the training's
     config) is given, and the F-score family against the bundle's GT mesh if it has one."""
-    mesh = bundle_mesh(bundle)
+    mesh = read_mesh(bundle)
     gt = bundle.gt_mesh()
     if gt is None:
         values: dict = {"mesh": mesh_statistics(mesh)}
@@ -188,17 +167,7 @@ def run_metrics(
         config = range_config(config or EvalConfig(), bundle.extra("depth"))
         values = evaluate_meshes(mesh, trimesh.Trimesh(*gt, process=False), cams, config)
         values["mesh"] = values.pop("pred_mesh")
-    if recon is not None and bundle.is_complete("training"):
+    if recon is not None and is_trained(bundle):
         values["rendering"] = rendered_metrics(bundle, recon)
-    with bundle.stage("metrics") as g:
-        g.attrs["values"] = values
+    write_metrics(bundle, values)
     return values
-
-
-def export_mesh(mesh: trimesh.Trimesh, path: Path) -> Path:
-    """Write PLY, OBJ or GLB by the file's suffix."""
-    path = Path(path)
-    if path.suffix.lower() not in (".ply", ".obj", ".glb"):
-        raise ValueError(f"{path}: mesh format must be .ply, .obj or .glb")
-    mesh.export(path)
-    return path

@@ -1,5 +1,5 @@
-"""The whole job: input -> sampling -> matches -> priors -> training -> mesh -> metrics, resuming from the
-last finished stage of a partial run. Used by ``sparis reconstruct`` (and later by the job service)."""
+"""The whole job: the registry's stages (``sparis.pipeline.stages``) in order, resuming from the last
+finished stage of a partial run. Used by ``sparis reconstruct`` and the job service."""
 
 from __future__ import annotations
 
@@ -9,16 +9,14 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from sparis.data.bundle import Bundle, read_attr
-from sparis.data.importers import load_dataset
+from sparis.data.bundle import Bundle
 from sparis.data.sampling import SamplingConfig
 from sparis.engine.config import ReconstructionConfig, profile
 from sparis.engine.trainer import Cancelled, Progress
-from sparis.pipeline.ingest import run_input
+from sparis.mesh.codec import export_mesh, read_mesh
+from sparis.metrics.codec import read_metrics
 from sparis.pipeline.options import JobOptions
-from sparis.pipeline.priors import run_matches, run_priors
-from sparis.pipeline.reconstruct import bundle_mesh, export_mesh, run_mesh, run_metrics, run_training
-from sparis.pipeline.views import run_sampling
+from sparis.pipeline.stages import NAMES, STAGES, StageContext
 from sparis.priors.build import PriorConfig
 from sparis.priors.matching import MatcherConfig
 
@@ -75,39 +73,26 @@ def reconstruct(
     elif (url / "zarr.json").exists():
         bundle = Bundle.open(url, mode="a")
     else:
-        bundle = Bundle.create(url)
-    if not bundle.is_complete("input"):
-        if started:
-            started("input")
-        start = time.perf_counter()
-        run_input(bundle, load_dataset(Path(input_path)), gt_mesh=gt_mesh)
-        done("input", start)
-    steps: list[tuple[str, Callable[[], object]]] = [
-        ("sampling", lambda: run_sampling(bundle, sampling)),
-        ("matches", lambda: run_matches(bundle, priors, _pair_progress(progress))),
-        ("priors", lambda: run_priors(bundle, priors)),
-        ("training", lambda: run_training(bundle, recon, progress, should_stop)),
-        ("mesh", lambda: run_mesh(bundle, recon)),
-        ("metrics", lambda: run_metrics(bundle, recon=recon)),
-    ]
-    for stage, fn in steps:
-        if bundle.is_complete(stage):
+        bundle = Bundle.create(url, stages=NAMES)
+    ctx = StageContext(bundle, Path(input_path), gt_mesh, sampling, priors, recon, progress, should_stop)
+    for stage in STAGES:
+        if bundle.is_complete(stage.name):
             continue
         if should_stop and should_stop():
-            raise Cancelled(f"cancelled before stage {stage}")
+            raise Cancelled(f"cancelled before stage {stage.name}")
         if started:
-            started(stage)
+            started(stage.name)
         start = time.perf_counter()
-        result = fn()
-        done(stage, start, result if isinstance(result, dict) else {})
-    export_mesh(bundle_mesh(bundle), output / "mesh.ply")
-    values: dict = read_attr(bundle.require("metrics"), "values", {})
+        result = stage.run(ctx)
+        done(stage.name, start, result if isinstance(result, dict) else {})
+    export_mesh(read_mesh(bundle), output / "mesh.ply")
+    values = read_metrics(bundle)
     metrics = {**values, "seconds": timings, "profile": options.profile}
     (output / "metrics.json").write_text(json.dumps(metrics, indent=1))
     return metrics
 
 
-def _pair_progress(progress: Callable[[Progress], None] | None) -> Callable[[int, int], None] | None:
+def pair_progress(progress: Callable[[Progress], None] | None) -> Callable[[int, int], None] | None:
     """Matching reports pairs done as :class:`Progress` of stage ``matches``."""
     if progress is None:
         return None

@@ -17,6 +17,7 @@ from sparis.geometry.transforms import transform_points
 from sparis.geometry.triangulation import triangulate_midpoint
 from sparis.priors.angular import angular_score, choose_source
 from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
+from sparis.priors.planes import PlaneConfig
 from sparis.priors.weights import epipolar_weight
 
 D = torch.float64
@@ -37,6 +38,8 @@ class PriorConfig:
     min_angle_deg: float = 1.0  #: reject triangulations with rays closer to parallel than this
     max_reprojection_px: float = 1.5  #: reject triangulated points that reproject farther than this
     scene_bound: float = 2.0  #: reject points outside this half-size cube of the normalised frame
+    #: plane priors where normal maps exist (None: none built); used when the loss weights them
+    planes: PlaneConfig | None = field(default_factory=PlaneConfig)
 
 
 @dataclass

@@ -10,12 +10,13 @@ from sparis.data.sampling import SamplingConfig
 from sparis.data.toy.export import write_toy_dataset
 from sparis.data.toy.scene import make_room
 from sparis.pipeline.ingest import run_input
+from sparis.pipeline.stages import NAMES
 from sparis.pipeline.views import run_sampling
 
 
 @pytest.fixture(scope="module")
 def tiny_bundle(tiny_dataset, tmp_path_factory):
-    bundle = Bundle.create(tmp_path_factory.mktemp("b") / "scene.zarr")
+    bundle = Bundle.create(tmp_path_factory.mktemp("b") / "scene.zarr", stages=NAMES)
     run_input(bundle, load_dataset(tiny_dataset.root))
     run_sampling(bundle, SamplingConfig())
     return bundle
@@ -41,7 +42,7 @@ def test_reader_api(tiny_bundle, tiny_scene, tiny_dataset):
 
 
 def test_stage_interrupted_then_resumed(tiny_dataset, tmp_path):
-    bundle = Bundle.create(tmp_path / "s.zarr")
+    bundle = Bundle.create(tmp_path / "s.zarr", stages=NAMES)
     run_input(bundle, load_dataset(tiny_dataset.root))
     run_sampling(bundle, SamplingConfig())
     selected = bundle.sampling().selected.copy()
@@ -65,7 +66,7 @@ def test_zip_export_and_memory_url(tiny_bundle, tmp_path, tiny_dataset):
     path = tiny_bundle.export_zip(tmp_path / "scene.zip")
     z = Bundle.open(path)
     assert z.num_views == 4 and np.array_equal(z.image(1), tiny_bundle.image(1))
-    mem = Bundle.create("memory://sparis-test/scene.zarr", overwrite=True)
+    mem = Bundle.create("memory://sparis-test/scene.zarr", stages=NAMES, overwrite=True)
     run_input(mem, load_dataset(tiny_dataset.root))
     assert Bundle.open("memory://sparis-test/scene.zarr").num_views == 4
     assert Bundle.open(mem.export_zip(tmp_path / "mem.zip")).image_size == (32, 32)
@@ -73,7 +74,7 @@ def test_zip_export_and_memory_url(tiny_bundle, tmp_path, tiny_dataset):
 
 def test_refuses_overwrite_and_unknown_bundles(tiny_bundle, tmp_path):
     with pytest.raises(BundleError, match="already exists"):
-        Bundle.create(tiny_bundle.url)
+        Bundle.create(tiny_bundle.url, stages=NAMES)
     with pytest.raises(BundleError, match="not a scene bundle"):
         Bundle.open(tmp_path / "nothing.zarr")
     with pytest.raises(BundleError, match="stage 'priors' is missing"):

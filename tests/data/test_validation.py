@@ -11,6 +11,7 @@ from sparis.data.bundle import Bundle
 from sparis.data.errors import DatasetError
 from sparis.data.importers import load_dataset
 from sparis.pipeline.ingest import run_input
+from sparis.pipeline.stages import NAMES
 
 
 @pytest.fixture
@@ -81,7 +82,7 @@ def test_unreadable_and_truncated_images(native, tmp_path):
     data = (root / "images" / "0002.png").read_bytes()
     (root / "images" / "0002.png").write_bytes(data[: len(data) // 2])
     dataset = load_dataset(root, check_images=False)
-    bundle = Bundle.create(tmp_path / "b.zarr")
+    bundle = Bundle.create(tmp_path / "b.zarr", stages=NAMES)
     with pytest.raises(DatasetError) as info:
         run_input(bundle, dataset)
     assert info.value.code == "unreadable_image" and info.value.file.endswith("0002.png")
@@ -116,7 +117,7 @@ def test_distorted_images_are_undistorted(native, tmp_path):
     dist = [0.05, -0.01, 0.001, 0.0, 0.0]
     edit(lambda d: [f.__setitem__("distortion", dist) for f in d["frames"]])
     dataset = load_dataset(root)
-    bundle = Bundle.create(tmp_path / "b.zarr")
+    bundle = Bundle.create(tmp_path / "b.zarr", stages=NAMES)
     run_input(bundle, dataset)
     K = dataset.frames[0].K
     expected = cv2.undistort(cv2.imread(str(root / "images/0000.png"))[..., ::-1], K, np.asarray(dist))

@@ -10,21 +10,25 @@ from sparis.cli import main
 from sparis.data.bundle import Bundle
 from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
-from sparis.engine.config import ABLATIONS, PROFILES, profile
+from sparis.engine.checkpoint import stored_config, training_info
+from sparis.engine.config import ABLATIONS, PROFILES, from_dict, profile, to_dict
 from sparis.engine.trainer import Cancelled, Trainer
 from sparis.models.batch import Key
 from sparis.models.losses import LossConfig, surface_points, surface_weights, total_loss
 from sparis.pipeline.ingest import run_input
-from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.priors import bundle_plane_priors, run_matches, run_priors
 from sparis.pipeline.reconstruct import rendered_metrics, run_training
+from sparis.pipeline.stages import NAMES
 from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig
+from sparis.priors.codec import PriorSet, read_priors, write_priors
 from sparis.priors.matching import MatcherConfig
+from sparis.priors.planes import PlaneConfig, PlanePriors
 
 
 @pytest.fixture
 def tiny_bundle(tiny_dataset, tmp_path):
-    bundle = Bundle.create(tmp_path / "scene.zarr")
+    bundle = Bundle.create(tmp_path / "scene.zarr", stages=NAMES)
     run_input(bundle, load_dataset(tiny_dataset.root))
     run_sampling(bundle, SamplingConfig())
     config = PriorConfig(matcher=MatcherConfig(backend="sift"))
@@ -49,6 +53,11 @@ def test_profiles_and_ablations_are_configs():
     assert set(ABLATIONS) >= {"no_priors", "normals", "depth", "reprojection", "all"}
     with pytest.raises(ValueError, match="unknown profile"):
         profile("slow")
+    # a config survives its plain-data form (the bundle stores the training's so)
+    for name in PROFILES:
+        assert from_dict(to_dict(profile(name, "no_priors"))) == profile(name, "no_priors")
+    with pytest.raises(ValueError, match="unknown fields"):
+        from_dict({**to_dict(profile("fast")), "renamed": 1})
 
 
 def test_loss_terms_are_gated_by_keys_and_weights():
@@ -177,14 +186,14 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
     assert again["seconds"] == {} and again["fscore"] == metrics["fscore"]
     # Re-extraction at another resolution and format.
     assert (
-        main(["mesh", str(out / "scene.zarr"), "--resolution", "32", "--format", "obj", "--profile", "smoke"])
-        == 0
+        # the smoke network, read from the bundle: no --profile to retype
+        main(["mesh", str(out / "scene.zarr"), "--resolution", "32", "--format", "obj"]) == 0
     )
     assert (out / "mesh.obj").exists()
 
 
 def test_rendered_metrics_use_the_views_sampling_left_out(tiny_dataset, tmp_path):
-    bundle = Bundle.create(tmp_path / "scene.zarr")
+    bundle = Bundle.create(tmp_path / "scene.zarr", stages=NAMES)
     run_input(bundle, load_dataset(tiny_dataset.root))
     run_sampling(bundle, SamplingConfig(method="uniform", views=3))
     config = PriorConfig(matcher=MatcherConfig(backend="sift"))
@@ -251,23 +260,15 @@ def test_coarse_to_fine_switches_grid_levels_on_evenly(tiny_bundle):
     assert plain.active_levels(0) == 6
 
 
-def test_plane_priors_enter_the_batch_and_the_loss_only_when_weighted(tiny_bundle):
-    assert Trainer(tiny_bundle, smoke(5)).planes == {}  # loss.plane = 0 (the default): none built
-    cfg = smoke(5)
-    cfg = dataclasses.replace(
-        cfg,
-        loss=dataclasses.replace(cfg.loss, plane=0.05),
-        train=dataclasses.replace(cfg.train, plane_rays=16),
-        planes=dataclasses.replace(cfg.planes, stride=2, min_cells=8, min_priors=3),
-    )
-    trainer = Trainer(tiny_bundle, cfg)
-    # SIFT finds two matches per 32 x 32 view: stand in denser priors at the GT depth of a pixel grid
+def _dense_priors(bundle):
+    """SIFT finds two matches per 32 x 32 view: stand in denser priors at the GT depth of a pixel grid."""
     ys, xs = np.mgrid[3:32:6, 3:32:6]
     pixel = np.stack([xs.ravel(), ys.ravel()], -1).astype(np.float32)
-    for v, pri in trainer.priors.items():
-        depth = tiny_bundle.extra("depth", v)[ys.ravel(), xs.ravel()].astype(np.float32)
+    out = {}
+    for v, pri in read_priors(bundle).triangulated.items():
+        depth = bundle.extra("depth", v)[ys.ravel(), xs.ravel()].astype(np.float32)
         ones = np.ones(len(depth), np.float32)
-        trainer.priors[v] = dataclasses.replace(
+        out[v] = dataclasses.replace(
             pri,
             pixel=pixel,
             pixel_src=pixel,
@@ -277,21 +278,88 @@ def test_plane_priors_enter_the_batch_and_the_loss_only_when_weighted(tiny_bundl
             weight=ones,
             angle_deg=ones,
         )
-    trainer.planes = trainer._plane_priors(trainer._normal_maps())
-    assert trainer.planes, "the tiny scene's walls give planes"
-    view = next(iter(trainer.planes))
-    got = trainer.planes[view]
+    return out
+
+
+def test_plane_priors_are_stored_by_the_priors_stage_and_trained_only_when_weighted(tiny_bundle):
+    # the stand-in grid's splats bleed across the furniture's edges at 32 x 32: ~6 % of a wall's points
+    # then look free, on the 5 % default's edge (its rule is tested in tests/priors/test_planes.py)
+    config = PlaneConfig(stride=2, min_cells=8, min_priors=3, max_free_fraction=0.25)
+    dense = _dense_priors(tiny_bundle)
+    views = tiny_bundle.sampling().selected.tolist()
+    planes = bundle_plane_priors(tiny_bundle, list(dense.values()), views, {}, config)
+    assert planes, "the tiny scene's walls give planes"
+    view = next(iter(planes))
+    got = planes[view]
     gt = tiny_bundle.extra("depth", view)[got.pixel[:, 1].astype(int), got.pixel[:, 0].astype(int)]
     assert np.median(np.abs(got.depth - gt) / gt) < 0.02
+    # through the codec and back: every kind, every array, bit for bit
+    write_priors(tiny_bundle, PriorSet(dense, planes), {"config": {"planes": dataclasses.asdict(config)}})
+    back = read_priors(tiny_bundle)
+    assert set(back.plane) == set(planes) and set(back.triangulated) == set(dense)
+    for v, pl in planes.items():
+        for name in ("pixel", "depth", "certainty", "region", "off_plane", "off_region"):
+            np.testing.assert_array_equal(getattr(back.plane[v], name), getattr(pl, name))
+        assert back.plane[v].regions == pl.regions
+    np.testing.assert_array_equal(back.triangulated[view].depth, dense[view].depth)
+    # stored, but the loss is off (smoke: loss.plane = 0): the trainer leaves them out
+    assert Trainer(tiny_bundle, smoke(5)).planes == {}
+    cfg = smoke(5)
+    cfg = dataclasses.replace(
+        cfg,
+        loss=dataclasses.replace(cfg.loss, plane=0.05),
+        train=dataclasses.replace(cfg.train, plane_rays=16),
+    )
+    trainer = Trainer(tiny_bundle, cfg)
+    assert set(trainer.planes) == set(planes)
     trainer.views = [view]
     batch = trainer.batch()
     assert batch[Key.PLANE_DEPTH].shape == (16,) and (batch[Key.PLANE_DEPTH] > 0).all()
     assert len(batch["rays_o"]) == cfg.train.rays + 2 * cfg.train.prior_rays + 16
     assert "plane" in trainer.step()
-    # the priors a plane marks off its plane leave the depth losses, the others stay
-    pri = trainer.priors[view]
-    marked = dataclasses.replace(got, off_plane=np.array([0, 2]), off_region=got.region[:2])
-    kept = Trainer._without_off_plane(trainer.priors, {view: marked})
-    np.testing.assert_array_equal(kept[view].depth, np.delete(pri.depth, [0, 2]))
-    np.testing.assert_array_equal(kept[view].pixel_src, np.delete(pri.pixel_src, [0, 2], axis=0))
-    assert all(kept[v] is trainer.priors[v] for v in kept if v != view)
+
+
+def test_priors_marked_off_their_plane_leave_the_training_set_only_with_planes(tiny_bundle):
+    dense = _dense_priors(tiny_bundle)
+    view = next(iter(dense))
+    n = len(dense[view].depth)
+    plane = PlanePriors(
+        dense[view].pixel[:3],
+        dense[view].depth[:3],
+        np.ones(3, np.float32),
+        np.zeros(3, np.int64),
+        1,
+        off_plane=np.array([0, 2]),
+        off_region=np.zeros(2, np.int64),
+    )
+    full = PriorSet(dense, {view: plane})
+    kept = full.for_training(use_planes=True)
+    np.testing.assert_array_equal(kept.triangulated[view].depth, np.delete(dense[view].depth, [0, 2]))
+    np.testing.assert_array_equal(
+        kept.triangulated[view].pixel_src, np.delete(dense[view].pixel_src, [0, 2], 0)
+    )
+    assert all(kept.triangulated[v] is dense[v] for v in dense if v != view)
+    unused = full.for_training(use_planes=False)
+    assert unused.plane == {} and len(unused.triangulated[view].depth) == n
+    rule_off = dataclasses.replace(full, drop_off_plane=False).for_training(use_planes=True)
+    assert len(rule_off.triangulated[view].depth) == n
+    # the warm start's fusion sees the plane pixels appended to the triangulated ones
+    fused = {p.view: p for p in full.depth_points()}
+    assert len(fused[view].depth) == n + 3
+
+
+def test_a_resumed_run_trains_under_the_config_it_started_with(tiny_bundle):
+    calls = {"n": 0}
+
+    def stop_at_five() -> bool:
+        calls["n"] += 1
+        return calls["n"] > 5
+
+    with pytest.raises(Cancelled):
+        run_training(tiny_bundle, smoke(12), should_stop=stop_at_five)
+    # asked again with another schedule: the checkpoint continues under the one it was trained with
+    run_training(tiny_bundle, smoke(30))
+    assert training_info(tiny_bundle)["iteration"] == 12
+    assert stored_config(tiny_bundle).train.iterations == 12
+    # and what reads the trained model builds it from that config
+    assert stored_config(tiny_bundle, device="cpu") == smoke(12)

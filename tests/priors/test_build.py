@@ -13,9 +13,11 @@ from sparis.data.toy.export import write_toy_dataset
 from sparis.data.toy.scene import make_room
 from sparis.geometry.camera import backproject
 from sparis.pipeline.ingest import run_input
-from sparis.pipeline.priors import read_priors, run_matches, run_priors
+from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.stages import NAMES
 from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig, build_view_priors, select_pairs
+from sparis.priors.codec import prior_info, read_matches, read_priors
 
 
 @pytest.fixture(scope="module")
@@ -32,8 +34,8 @@ def test_every_view_gets_a_source_and_accurate_priors(room_bundle, priors_summar
     assert priors_summary["min_prior_pixels"] >= 100
     assert priors_summary["gt_rel_error_median"] < 0.02
     assert priors_summary["gt_rel_error_p90"] < 0.06
-    stats = room_bundle.group["priors"].attrs["view_stats"]
-    pairs = {tuple(p) for p in np.asarray(room_bundle.group["matches"]["pairs"][:]).tolist()}
+    stats = prior_info(room_bundle)["view_stats"]
+    pairs = {(m.a, m.b) for m in read_matches(room_bundle)}
     for row in stats:
         assert row["source"] != row["view"]
         assert (min(row["view"], row["source"]), max(row["view"], row["source"])) in pairs
@@ -41,7 +43,7 @@ def test_every_view_gets_a_source_and_accurate_priors(room_bundle, priors_summar
 
 def test_stored_priors_are_consistent(room_bundle, priors_summary):
     K, c2w = torch.from_numpy(room_bundle.K), torch.from_numpy(room_bundle.c2w)
-    for p in read_priors(room_bundle):
+    for p in read_priors(room_bundle).triangulated.values():
         assert len(p.pixel) == len(p.depth) == len(p.weight) == len(p.pixel_src)
         assert (p.depth > 0).all() and (p.depth_src > 0).all()
         assert ((p.weight > 0) & (p.weight <= 1)).all() and (p.angle_deg >= 1.0).all()
@@ -67,7 +69,6 @@ def test_select_pairs():
 
 
 def test_points_outside_the_scene_cube_are_rejected(room_bundle, priors_summary):
-    from sparis.pipeline.priors import read_matches
 
     views = room_bundle.sampling().selected.tolist()
     tiny = build_view_priors(
@@ -90,7 +91,7 @@ def duplicate_bundle(tmp_path_factory):
     scene.c2w = np.concatenate([scene.c2w[:6], shifted[None]])
     root = tmp_path_factory.mktemp("dup")
     write_toy_dataset(scene, root / "data")
-    bundle = Bundle.create(root / "scene.zarr")
+    bundle = Bundle.create(root / "scene.zarr", stages=NAMES)
     run_input(bundle, load_dataset(root / "data"))
     run_sampling(bundle, SamplingConfig())
     run_matches(bundle, PriorConfig())
@@ -99,7 +100,7 @@ def duplicate_bundle(tmp_path_factory):
 
 def test_angular_filter_never_picks_a_near_duplicate(duplicate_bundle):
     run_priors(duplicate_bundle, PriorConfig())
-    stats = {row["view"]: row for row in duplicate_bundle.group["priors"].attrs["view_stats"]}
+    stats = {row["view"]: row for row in prior_info(duplicate_bundle)["view_stats"]}
     assert stats[0]["source"] != 6 and stats[6]["source"] != 0
     assert stats[0]["angular_filter_passed"]
     dup = stats[0]["candidates"]["6"]
@@ -108,7 +109,7 @@ def test_angular_filter_never_picks_a_near_duplicate(duplicate_bundle):
     )
     # Without the filter the duplicate, having the most matches, would be chosen (the ablation).
     run_priors(duplicate_bundle, PriorConfig(use_angular_filter=False))
-    stats = {row["view"]: row for row in duplicate_bundle.group["priors"].attrs["view_stats"]}
+    stats = {row["view"]: row for row in prior_info(duplicate_bundle)["view_stats"]}
     assert stats[0]["source"] == 6
 
 

@@ -7,8 +7,10 @@ from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
 from sparis.pipeline.ingest import run_input
 from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.stages import NAMES
 from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig
+from sparis.priors.codec import read_priors
 from sparis.priors.matching import MatcherConfig, MatcherUnavailable
 from sparis.priors.normals import OnnxNormalEstimator
 
@@ -48,15 +50,16 @@ def test_estimator_resizes_and_normalises(normal_model):
 
 
 def test_priors_stage_stores_estimated_normals(tiny_dataset, tmp_path, normal_model):
-    bundle = Bundle.create(tmp_path / "b.zarr")
+    bundle = Bundle.create(tmp_path / "b.zarr", stages=NAMES)
     run_input(bundle, load_dataset(tiny_dataset.root))
     run_sampling(bundle, SamplingConfig())
     config = PriorConfig(matcher=MatcherConfig(backend="sift"))
     run_matches(bundle, config)
     summary = run_priors(bundle, config, normal_model=normal_model)
     assert summary["normal_source"] == "onnx"
-    normals = np.asarray(bundle.group["priors"]["normals"][:], dtype=np.float32)
-    assert normals.shape == (4, 32, 32, 3) and np.allclose(normals[..., 2], -1.0, atol=1e-3)
+    normals = read_priors(bundle).normals
+    assert sorted(normals) == [0, 1, 2, 3]
+    assert normals[0].shape == (32, 32, 3) and np.allclose(normals[0][..., 2], -1.0, atol=1e-3)
     assert run_priors(bundle, config)["normal_source"] == "input"  # the toy input carries normal maps
 
 

@@ -10,8 +10,7 @@ from pathlib import Path
 import pytest
 
 from service.openapi import render
-from service.store import STAGES, JobStore
-from sparis.data.bundle import STAGES as BUNDLE_STAGES
+from service.store import JobStore
 from sparis.engine.config import ABLATIONS, PROFILES
 from sparis.pipeline.options import (
     ABLATION_NAMES,
@@ -75,10 +74,6 @@ def test_client_package_imports_without_the_server_or_torch():
     assert out.stdout.strip() == "[]", out.stderr
     text = (ROOT / "clients" / "pyproject.toml").read_text()
     assert 'dependencies = ["httpx>=0.27"]' in text
-
-
-def test_service_stages_are_the_bundle_stages():
-    assert STAGES == BUNDLE_STAGES
 
 
 def test_option_names_match_the_engine():

@@ -12,6 +12,7 @@ import pytest
 
 from service.storage import JobFiles, StorageError
 from sparis.data.bundle import Bundle, read_array, write_array
+from sparis.pipeline.stages import NAMES
 
 
 def _tree(root):
@@ -95,7 +96,7 @@ def test_bundle_round_trip_through_s3(tmp_path, s3_bucket):
     files = JobFiles(tmp_path / "worker", url, options)
     scene = files.local("j2") / "output" / "scene.zarr"
     scene.parent.mkdir(parents=True)
-    bundle = Bundle.create(scene)
+    bundle = Bundle.create(scene, stages=NAMES)
     with bundle.stage("training") as group:
         write_array(group, "checkpoint", np.arange(10, dtype=np.uint8))
     assert files.push("j2", "output") > 0
