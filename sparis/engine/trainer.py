@@ -15,11 +15,9 @@ from sparis.data.bundle import Bundle
 from sparis.engine.checkpoint import TrainingRecord, model_state, training_stage
 from sparis.engine.config import ReconstructionConfig
 from sparis.engine.optim import grid_adam
+from sparis.engine.rays import RaySampler
 from sparis.engine.warmstart import fit_targets, warm_start
-from sparis.geometry.camera import camera_rays
-from sparis.geometry.transforms import transform_points
-from sparis.models.batch import Key
-from sparis.models.losses import surface_points, total_loss
+from sparis.models.batch import RayBatch
 from sparis.models.surface import SurfaceModel
 from sparis.priors.codec import PriorSet, read_priors
 
@@ -61,8 +59,6 @@ class Trainer:
         self.rng = np.random.default_rng(config.train.seed)
         self.views = bundle.sampling().selected.tolist()
         self.world_from_norm = torch.as_tensor(bundle.world_from_normalised, dtype=torch.float32, device=dev)
-        self.norm_from_world = torch.linalg.inv(self.world_from_norm)
-        self.scale = float(self.norm_from_world[0, 0])
         self.K = torch.as_tensor(bundle.K, dtype=torch.float32, device=dev)
         self.c2w = torch.as_tensor(bundle.c2w, dtype=torch.float32, device=dev)
         self.width, self.height = bundle.image_size
@@ -73,7 +69,22 @@ class Trainer:
         prior_set = stored.for_training(use_planes)
         self.prior_set = prior_set
         self.priors, self.planes = prior_set.triangulated, prior_set.plane
-        self.model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(dev)
+        self.sampler = RaySampler(
+            self.views,
+            self.images,
+            self.normals,
+            self.priors,
+            self.planes,
+            self.K,
+            self.c2w,
+            self.world_from_norm,
+            self.rng,
+        )
+        self.model = SurfaceModel(config.field, config.render, bundle.num_views, config.loss).to(dev)
+        cfg = config.train
+        self.callbacks = self.model.get_training_callbacks(
+            cfg.iterations, cfg.coarse_to_fine, cfg.start_levels
+        )
         self.optim = grid_adam(self.model, config.train.lr, config.train.lr_grid)
         self.base_lrs = [config.train.lr, config.train.lr_grid]
         self.iteration = 0
@@ -95,66 +106,9 @@ class Trainer:
             out[v] = torch.as_tensor(n, dtype=torch.float32, device=self.device) @ rot.T
         return out
 
-    # --- batches -----------------------------------------------------------------------------------
-
-    def _rays(self, view: int, pixels: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
-        o, d = camera_rays(self.K[view], self.c2w[view], pixels)
-        return transform_points(self.norm_from_world, o), d
-
-    def _ray_depth(self, z: torch.Tensor, dirs: torch.Tensor, view: int) -> torch.Tensor:
-        """z-depths (metres) of ``view`` along unit rays ``dirs`` -> ray distances, normalised units."""
-        return z / (dirs @ self.c2w[view, :3, 2]) * self.scale
-
-    def batch(self) -> dict:
+    def batch(self) -> RayBatch:
         cfg = self.config.train
-        view = int(self.rng.choice(self.views))
-        idx = torch.as_tensor(self.rng.integers(0, self.width * self.height, cfg.rays), device=self.device)
-        pix = torch.stack([idx % self.width, idx // self.width], -1).float()
-        o, d = self._rays(view, pix)
-        batch: dict = {Key.RGB_RAYS: cfg.rays, Key.RGB: self.images[view].reshape(-1, 3)[idx]}
-        ids = [torch.full((cfg.rays,), view, device=self.device)]
-        if self.normals is not None and view in self.normals:
-            batch[Key.NORMAL] = self.normals[view].reshape(-1, 3)[idx]
-        origins, dirs = [o], [d]
-        pri = self.priors.get(view)
-        if pri is not None and len(pri.depth) and cfg.prior_rays > 0:
-            sel = self.rng.integers(0, len(pri.depth), cfg.prior_rays)
-            src = pri.source
-            px_r = torch.as_tensor(pri.pixel[sel], device=self.device).float()
-            px_s = torch.as_tensor(pri.pixel_src[sel], device=self.device).float()
-            o_r, d_r = self._rays(view, px_r)
-            o_s, d_s = self._rays(src, px_s)
-            # z-depth (metres) -> distance along the unit ray, normalised units
-            z_r = torch.as_tensor(pri.depth[sel], device=self.device).float()
-            z_s = torch.as_tensor(pri.depth_src[sel], device=self.device).float()
-            batch[Key.PRIOR_DEPTH] = self._ray_depth(z_r, d_r, view)
-            batch[Key.PRIOR_DEPTH_SRC] = self._ray_depth(z_s, d_s, src)
-            batch[Key.PRIOR_CERTAINTY] = torch.as_tensor(pri.certainty[sel], device=self.device).float()
-            batch[Key.PRIOR_WEIGHT] = torch.as_tensor(pri.weight[sel], device=self.device).float()
-            batch[Key.PIXEL_REF], batch[Key.PIXEL_SRC] = px_r, px_s
-            batch[Key.K_REF], batch[Key.K_SRC] = self.K[view], self.K[src]
-            batch[Key.C2W_REF], batch[Key.C2W_SRC] = self.c2w[view], self.c2w[src]
-            origins += [o_r, o_s]
-            dirs += [d_r, d_s]
-            ids += [
-                torch.full((cfg.prior_rays,), view, device=self.device),
-                torch.full((cfg.prior_rays,), src, device=self.device),
-            ]
-        plane = self.planes.get(view)
-        if plane is not None and cfg.plane_rays > 0:
-            sel = self.rng.integers(0, len(plane.depth), cfg.plane_rays)
-            px = torch.as_tensor(plane.pixel[sel], device=self.device)
-            o_q, d_q = self._rays(view, px)
-            z_q = torch.as_tensor(plane.depth[sel], device=self.device)
-            batch[Key.PLANE_DEPTH] = self._ray_depth(z_q, d_q, view)
-            batch[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
-            origins.append(o_q)
-            dirs.append(d_q)
-            ids.append(torch.full((cfg.plane_rays,), view, device=self.device))
-        batch["rays_o"], batch["rays_d"] = torch.cat(origins), torch.cat(dirs)
-        batch["image_ids"] = torch.cat(ids).long()
-        return batch
+        return self.sampler.sample(cfg.rays, cfg.prior_rays, cfg.plane_rays)
 
     # --- optimisation ------------------------------------------------------------------------------
 
@@ -165,34 +119,16 @@ class Trainer:
         for group, base in zip(self.optim.param_groups, self.base_lrs, strict=True):
             group["lr"] = base * warm * decay
 
-    def active_levels(self, iteration: int) -> int:
-        """Grid levels in use at ``iteration``: coarse-to-fine adds levels evenly until ``coarse_to_fine``
-        of the schedule, so the coarse levels first fit what the sparse priors and colour agree on."""
-        cfg, levels = self.config.train, self.config.field.grid.levels
-        if cfg.coarse_to_fine <= 0:
-            return levels
-        start = min(cfg.start_levels, levels)
-        ramp = iteration / max(1.0, cfg.coarse_to_fine * cfg.iterations)
-        return min(levels, start + int(ramp * (levels - start + 1)))
-
-    def _use_levels(self, iteration: int) -> None:
-        if self.model.sdf.grid is not None:
-            self.model.sdf.grid.active_levels = self.active_levels(iteration)
+    def _schedules(self, iteration: int) -> None:
+        for callback in self.callbacks:
+            callback.run(iteration)
 
     def step(self) -> dict[str, float]:
         self.model.train()
         self._set_lr()
-        self._use_levels(self.iteration)
+        self._schedules(self.iteration)
         batch = self.batch()
-        out = self.model.render(batch["rays_o"], batch["rays_d"], batch["image_ids"])
-        if self.config.loss.surface_sdf > 0:
-            out["surface_sdf"] = self.model.sdf.sdf(surface_points(batch))
-        eik = None
-        if self.config.loss.eikonal > 0 and self.config.loss.eikonal_points > 0:
-            b = self.config.render.bound
-            pts = (torch.rand(self.config.loss.eikonal_points, 3, device=self.device) * 2 - 1) * b
-            _, _, eik = self.model.sdf.with_gradient(pts)
-        terms = total_loss(out, batch, self.config.loss, self.world_from_norm, eik)
+        terms = self.model.get_loss_dict(self.model.get_outputs(batch), batch)
         self.optim.zero_grad(set_to_none=True)
         terms["total"].backward()
         self.optim.step()
@@ -242,7 +178,7 @@ class Trainer:
         )
         if targets is None:
             return
-        self._use_levels(0)
+        self._schedules(0)
 
         def report(step: int, losses: dict[str, float]) -> None:
             if self.progress is not None:
@@ -250,8 +186,7 @@ class Trainer:
                 self.progress(Progress("training", step, cfg.iterations, losses, eta, "warm_start"))
 
         losses = warm_start(self.model.sdf, targets, cfg, self.config.train.seed, report)
-        with torch.no_grad():
-            self.model.beta_param.fill_(max(cfg.beta - self.config.render.beta_min, 0.0))
+        self.model.set_beta(cfg.beta)
         record.update(
             warm_start={
                 "iterations": cfg.iterations,
@@ -306,7 +241,7 @@ def load_trained(bundle: Bundle, config: ReconstructionConfig) -> SurfaceModel:
     """The model of a bundle's completed (or interrupted) training stage, built from ``config`` (the
     stage's own, :func:`~sparis.engine.checkpoint.stored_config`, for a finished one)."""
     device = resolve_device(config.train.device)
-    model = SurfaceModel(config.field, config.render, num_images=bundle.num_views).to(device)
+    model = SurfaceModel(config.field, config.render, bundle.num_views, config.loss).to(device)
     model.load_state_dict(model_state(bundle, device))
     model.eval()
     return model

@@ -1,5 +1,5 @@
-"""The Sparis losses (paper Sec. 3.3-3.4 and Eq. 6-15); each runs only when its batch keys are present and
-its weight is positive. Constants are fields of :class:`LossConfig`."""
+"""The Sparis losses (paper Sec. 3.3-3.4 and Eq. 6-15) over a named batch; each runs only when its
+batch keys are present and its weight is positive. Constants are fields of :class:`LossConfig`."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import torch
 
 from sparis.geometry.camera import project
 from sparis.geometry.transforms import transform_points
-from sparis.models.batch import Key
+from sparis.models.batch import Group, Key, Outputs, RayBatch
 
 
 @dataclass(frozen=True)
@@ -74,24 +74,27 @@ def eikonal_loss(grad: torch.Tensor) -> torch.Tensor:
     return (grad.norm(dim=-1) - 1).square().mean()
 
 
-def prior_weight(batch: dict, config: LossConfig) -> torch.Tensor:
+def prior_weight(batch: RayBatch, config: LossConfig) -> torch.Tensor:
     """``(P,)`` weight of each prior ray: its certainty, times its epipolar weight unless ablated."""
     return batch[Key.PRIOR_CERTAINTY] * (batch[Key.PRIOR_WEIGHT] if config.use_epipolar_weight else 1.0)
 
 
-def surface_points(batch: dict) -> torch.Tensor:
+#: The groups whose rays carry a prior depth, with its key, in :func:`surface_points` order.
+SURFACE_GROUPS = (
+    (Group.PRIOR_REF, Key.PRIOR_DEPTH),
+    (Group.PRIOR_SRC, Key.PRIOR_DEPTH_SRC),
+    (Group.PLANE, Key.PLANE_DEPTH),
+)
+
+
+def surface_points(batch: RayBatch) -> torch.Tensor:
     """The prior surface points of a batch, ``(2P + Q, 3)`` normalised frame: each prior ray (reference,
     then source) and each plane ray at its prior depth, in the order :func:`surface_weights` uses."""
-    n = int(batch[Key.RGB_RAYS])
-    depths = [batch[k] for k in (Key.PRIOR_DEPTH, Key.PRIOR_DEPTH_SRC, Key.PLANE_DEPTH) if k in batch]
-    if not depths:
-        return batch["rays_o"][:0]
-    d = torch.cat(depths)
-    o, r = batch["rays_o"][n : n + len(d)], batch["rays_d"][n : n + len(d)]
-    return o + d[:, None] * r
+    parts = [batch.groups[g].at(batch[k]) for g, k in SURFACE_GROUPS if k in batch and g in batch.groups]
+    return torch.cat(parts) if parts else batch.rays().origins[:0]
 
 
-def surface_weights(batch: dict, config: LossConfig) -> torch.Tensor:
+def surface_weights(batch: RayBatch, config: LossConfig) -> torch.Tensor:
     """``(2P + Q,)`` weights of :func:`surface_points`: certainty (times the epipolar weight) per prior."""
     parts = []
     if Key.PRIOR_DEPTH in batch:
@@ -99,34 +102,27 @@ def surface_weights(batch: dict, config: LossConfig) -> torch.Tensor:
         parts += [w, w]
     if Key.PLANE_DEPTH in batch:
         parts.append(batch[Key.PLANE_CERTAINTY])
-    return torch.cat(parts) if parts else batch["rays_o"][:0, 0]
+    return torch.cat(parts) if parts else batch.rays().origins[:0, 0]
 
 
-def total_loss(
-    out: dict[str, torch.Tensor],
-    batch: dict,
-    config: LossConfig,
-    world_from_norm: torch.Tensor,
-    eikonal_grad: torch.Tensor | None,
-) -> dict[str, torch.Tensor]:
+def total_loss(out: Outputs, batch: RayBatch, config: LossConfig) -> dict[str, torch.Tensor]:
     """All gated terms and their weighted sum (``"total"``)."""
-    n = int(batch[Key.RGB_RAYS])
     terms: dict[str, torch.Tensor] = {}
+    rgb = out.rays.get(Group.RGB, {})
     if config.rgb > 0 and Key.RGB in batch:
-        terms["rgb"] = config.rgb * rgb_loss(out["rgb"][:n], batch[Key.RGB])
+        terms["rgb"] = config.rgb * rgb_loss(rgb["rgb"], batch[Key.RGB])
     if Key.PRIOR_DEPTH in batch and len(batch[Key.PRIOR_DEPTH]):
-        P = len(batch[Key.PRIOR_DEPTH])
         w = prior_weight(batch, config)
-        d_ref, d_src = out["depth"][n : n + P], out["depth"][n + P : n + 2 * P]
+        d_ref, d_src = out.rays[Group.PRIOR_REF]["depth"], out.rays[Group.PRIOR_SRC]["depth"]
         if config.depth > 0:
             loss = relative_depth_loss(d_ref, batch[Key.PRIOR_DEPTH], w)
             if config.depth_both_rays:
                 loss = loss + relative_depth_loss(d_src, batch[Key.PRIOR_DEPTH_SRC], w)
             terms["depth"] = config.depth * loss
         if config.reprojection > 0:
-            o, d = batch["rays_o"], batch["rays_d"]
-            p_ref = o[n : n + P] + d_ref[:, None] * d[n : n + P]
-            p_src = o[n + P : n + 2 * P] + d_src[:, None] * d[n + P : n + 2 * P]
+            world_from_norm = batch[Key.WORLD_FROM_NORM]
+            p_ref = batch.groups[Group.PRIOR_REF].at(d_ref)
+            p_src = batch.groups[Group.PRIOR_SRC].at(d_src)
             loss = reprojection_loss(
                 transform_points(world_from_norm, p_ref),
                 batch[Key.K_SRC],
@@ -146,20 +142,17 @@ def total_loss(
                 )
             terms["reprojection"] = config.reprojection * loss
     if config.plane > 0 and Key.PLANE_DEPTH in batch and len(batch[Key.PLANE_DEPTH]):
-        Q = len(batch[Key.PLANE_DEPTH])
-        start = n + 2 * len(batch.get(Key.PRIOR_DEPTH, ()))
-        d_plane = out["depth"][start : start + Q]
         terms["plane"] = config.plane * relative_depth_loss(
-            d_plane, batch[Key.PLANE_DEPTH], batch[Key.PLANE_CERTAINTY]
+            out.rays[Group.PLANE]["depth"], batch[Key.PLANE_DEPTH], batch[Key.PLANE_CERTAINTY]
         )
-    if config.surface_sdf > 0 and "surface_sdf" in out and len(out["surface_sdf"]):
+    if config.surface_sdf > 0 and out.surface_sdf is not None and len(out.surface_sdf):
         terms["surface_sdf"] = config.surface_sdf * surface_sdf_loss(
-            out["surface_sdf"], surface_weights(batch, config)
+            out.surface_sdf, surface_weights(batch, config)
         )
     if config.normal > 0 and Key.NORMAL in batch:
-        terms["normal"] = config.normal * normal_loss(out["normal"][:n], batch[Key.NORMAL])
+        terms["normal"] = config.normal * normal_loss(rgb["normal"], batch[Key.NORMAL])
     if config.eikonal > 0:
-        grads = out["grad"] if eikonal_grad is None else torch.cat([out["grad"], eikonal_grad])
+        grads = out.grad if out.eikonal_grad is None else torch.cat([out.grad, out.eikonal_grad])
         terms["eikonal"] = config.eikonal * eikonal_loss(grads)
     terms["total"] = torch.stack(list(terms.values())).sum()
     return terms

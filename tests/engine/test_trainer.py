@@ -13,8 +13,9 @@ from sparis.data.sampling import SamplingConfig
 from sparis.engine.checkpoint import stored_config, training_info
 from sparis.engine.config import ABLATIONS, PROFILES, from_dict, profile, to_dict
 from sparis.engine.trainer import Cancelled, Trainer
-from sparis.models.batch import Key
+from sparis.models.batch import Group, Key, Outputs, RayBatch, RayGroup
 from sparis.models.losses import LossConfig, surface_points, surface_weights, total_loss
+from sparis.models.surface import active_levels
 from sparis.pipeline.ingest import run_input
 from sparis.pipeline.priors import bundle_plane_priors, run_matches, run_priors
 from sparis.pipeline.reconstruct import rendered_metrics, run_training
@@ -60,49 +61,71 @@ def test_profiles_and_ablations_are_configs():
         from_dict({**to_dict(profile("fast")), "renamed": 1})
 
 
+def _group(origins, dirs):
+    o = torch.tensor(origins, dtype=torch.float32)
+    return RayGroup(o, torch.tensor(dirs, dtype=torch.float32), torch.zeros(len(o), dtype=torch.long))
+
+
 def test_loss_terms_are_gated_by_keys_and_weights():
-    out = {
-        "rgb": torch.zeros(4, 3),
-        "depth": torch.ones(4),
-        "normal": torch.zeros(4, 3),
-        "grad": torch.ones(8, 3),
-    }
-    batch = {Key.RGB_RAYS: 4, Key.RGB: torch.ones(4, 3)}
-    terms = total_loss(out, batch, LossConfig(), torch.eye(4), None)
+    batch = RayBatch({Group.RGB: _group([[0.0, 0, 0]] * 4, [[0.0, 0, 1]] * 4)}, {Key.RGB: torch.ones(4, 3)})
+    per_ray = {"rgb": torch.zeros(4, 3), "depth": torch.ones(4), "normal": torch.zeros(4, 3)}
+    out = Outputs(batch.split(per_ray), grad=torch.ones(8, 3))
+    terms = total_loss(out, batch, LossConfig())
     assert set(terms) == {"rgb", "eikonal", "total"}  # no prior or normal keys: no such terms
-    terms = total_loss(out, batch, LossConfig(eikonal=0.0), torch.eye(4), None)
+    terms = total_loss(out, batch, LossConfig(eikonal=0.0))
     assert set(terms) == {"rgb", "total"} and terms["rgb"].item() == pytest.approx(1.0)
+
+
+def test_a_batch_renders_in_one_pass_and_splits_back_by_group():
+    batch = RayBatch(
+        {
+            Group.RGB: _group([[9.0, 9, 9]], [[1.0, 0, 0]]),
+            Group.PRIOR_REF: _group([[0.0, 0, 0], [1, 1, 1]], [[0.0, 0, 1], [0, 1, 0]]),
+            Group.PLANE: _group([[0.0, 0, 0]], [[1.0, 0, 0]]),
+        }
+    )
+    rays = batch.rays()
+    assert len(rays) == len(batch) == 4
+    torch.testing.assert_close(rays.origins[1:3], batch.groups[Group.PRIOR_REF].origins)
+    parts = batch.split({"depth": torch.arange(4.0), "rgb": torch.arange(12.0).reshape(4, 3)})
+    assert list(parts) == [Group.RGB, Group.PRIOR_REF, Group.PLANE]
+    torch.testing.assert_close(parts[Group.PRIOR_REF]["depth"], torch.tensor([1.0, 2.0]))
+    torch.testing.assert_close(parts[Group.PLANE]["rgb"], torch.tensor([[9.0, 10.0, 11.0]]))
 
 
 def test_surface_sdf_term_takes_each_prior_at_its_depth():
     # one colour ray, then a reference and a source prior ray, then a plane ray (the batch's order)
-    batch = {
-        Key.RGB_RAYS: 1,
-        Key.RGB: torch.zeros(1, 3),
-        "rays_o": torch.tensor([[9.0, 9, 9], [0, 0, 0], [1, 0, 0], [0, 0, 0]]),
-        "rays_d": torch.tensor([[1.0, 0, 0], [0, 0, 1], [0, 1, 0], [1, 0, 0]]),
-        Key.PRIOR_DEPTH: torch.tensor([2.0]),
-        Key.PRIOR_DEPTH_SRC: torch.tensor([3.0]),
-        Key.PRIOR_CERTAINTY: torch.tensor([0.5]),
-        Key.PRIOR_WEIGHT: torch.tensor([0.5]),
-        Key.PLANE_DEPTH: torch.tensor([0.5]),
-        Key.PLANE_CERTAINTY: torch.tensor([1.0]),
-    }
+    batch = RayBatch(
+        {
+            Group.RGB: _group([[9.0, 9, 9]], [[1.0, 0, 0]]),
+            Group.PRIOR_REF: _group([[0.0, 0, 0]], [[0.0, 0, 1]]),
+            Group.PRIOR_SRC: _group([[1.0, 0, 0]], [[0.0, 1, 0]]),
+            Group.PLANE: _group([[0.0, 0, 0]], [[1.0, 0, 0]]),
+        },
+        {
+            Key.RGB: torch.zeros(1, 3),
+            Key.PRIOR_DEPTH: torch.tensor([2.0]),
+            Key.PRIOR_DEPTH_SRC: torch.tensor([3.0]),
+            Key.PRIOR_CERTAINTY: torch.tensor([0.5]),
+            Key.PRIOR_WEIGHT: torch.tensor([0.5]),
+            Key.PLANE_DEPTH: torch.tensor([0.5]),
+            Key.PLANE_CERTAINTY: torch.tensor([1.0]),
+        },
+    )
     points = surface_points(batch)
     torch.testing.assert_close(points, torch.tensor([[0.0, 0, 2], [1, 3, 0], [0.5, 0, 0]]))
     torch.testing.assert_close(surface_weights(batch, LossConfig()), torch.tensor([0.25, 0.25, 1.0]))
     no_epi = LossConfig(use_epipolar_weight=False)
     torch.testing.assert_close(surface_weights(batch, no_epi), torch.tensor([0.5, 0.5, 1.0]))
-    out = {"rgb": torch.zeros(1, 3), "depth": torch.tensor([1.0, 2.0, 3.0, 0.5]), "grad": torch.ones(4, 3)}
+    per_ray = {"rgb": torch.zeros(4, 3), "depth": torch.tensor([1.0, 2.0, 3.0, 0.5])}
+    out = Outputs(batch.split(per_ray), grad=torch.ones(4, 3))
     cfg = LossConfig(depth=0.0, reprojection=0.0, plane=0.0, eikonal=0.0, surface_sdf=2.0)
-    assert "surface_sdf" not in total_loss(out, batch, cfg, torch.eye(4), None)  # the trainer adds the SDF
-    out["surface_sdf"] = torch.tensor([0.1, -0.2, 0.0])
-    terms = total_loss(out, batch, cfg, torch.eye(4), None)
+    assert "surface_sdf" not in total_loss(out, batch, cfg)  # the model adds the SDF when its loss is on
+    out.surface_sdf = torch.tensor([0.1, -0.2, 0.0])
+    terms = total_loss(out, batch, cfg)
     # (0.25 * 0.1 + 0.25 * 0.2 + 1 * 0) / 1.5 = 0.05, times the weight 2
     assert terms["surface_sdf"].item() == pytest.approx(0.1)
-    assert "surface_sdf" not in total_loss(
-        out, batch, dataclasses.replace(cfg, surface_sdf=0.0), torch.eye(4), None
-    )
+    assert "surface_sdf" not in total_loss(out, batch, dataclasses.replace(cfg, surface_sdf=0.0))
 
 
 def test_surface_sdf_pulls_the_zero_crossing_onto_the_prior_points(tiny_bundle):
@@ -240,7 +263,7 @@ def test_coarse_to_fine_switches_grid_levels_on_evenly(tiny_bundle):
     cfg = dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, coarse_to_fine=0.5, start_levels=2))
     trainer = Trainer(tiny_bundle, cfg)
     # 5 level counts (2..6) over the first 50 iterations: one more every 10
-    assert [trainer.active_levels(i) for i in (0, 9, 10, 25, 39, 40, 49, 50, 99)] == [
+    assert [active_levels(i, 100, 6, 0.5, 2) for i in (0, 9, 10, 25, 39, 40, 49, 50, 99)] == [
         2,
         2,
         3,
@@ -256,8 +279,11 @@ def test_coarse_to_fine_switches_grid_levels_on_evenly(tiny_bundle):
     assert grid is not None and grid.active_levels == 2
     feats = grid(torch.rand(7, 3))
     assert (feats[:, 2 * grid.config.features :] == 0).all() and (feats[:, :4] != 0).any()
+    assert active_levels(0, 100, 6, 0.0, 2) == 6  # coarse-to-fine off: every level from the start
     plain = Trainer(tiny_bundle, smoke(100))
-    assert plain.active_levels(0) == 6
+    plain.step()
+    assert plain.model.sdf.grid.active_levels == 6
+    assert [c.name for c in trainer.callbacks] == ["coarse_to_fine"]
 
 
 def _dense_priors(bundle):
@@ -315,7 +341,8 @@ def test_plane_priors_are_stored_by_the_priors_stage_and_trained_only_when_weigh
     trainer.views = [view]
     batch = trainer.batch()
     assert batch[Key.PLANE_DEPTH].shape == (16,) and (batch[Key.PLANE_DEPTH] > 0).all()
-    assert len(batch["rays_o"]) == cfg.train.rays + 2 * cfg.train.prior_rays + 16
+    assert len(batch) == cfg.train.rays + 2 * cfg.train.prior_rays + 16
+    assert list(batch.groups) == [Group.RGB, Group.PRIOR_REF, Group.PRIOR_SRC, Group.PLANE]
     assert "plane" in trainer.step()
 
 

@@ -1,0 +1,99 @@
+"""The ray sampler: each iteration, one reference view's colour rays and its priors' rays as named groups
+(``sparis.models.batch``), in the normalised frame, with the data the losses need."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from sparis.geometry.camera import camera_rays
+from sparis.geometry.transforms import transform_points
+from sparis.models.batch import Group, Key, RayBatch, RayGroup
+from sparis.priors.build import ViewPriors
+from sparis.priors.planes import PlanePriors
+
+
+class RaySampler:
+    """Draws batches from the selected views' images, normal maps and priors.
+
+    Args:
+        images: view -> ``(H, W, 3)`` float colours in [0, 1]; normals: view -> ``(H, W, 3)`` world-frame
+            normal maps, or None; priors, planes: view -> its triangulated and plane priors; K ``(V, 3, 3)``,
+            c2w ``(V, 4, 4)``: all bundle views, world frame; world_from_norm ``(4, 4)``.
+        rng: the one random stream of the run (checkpointed with it).
+    """
+
+    def __init__(
+        self,
+        views: list[int],
+        images: dict[int, torch.Tensor],
+        normals: dict[int, torch.Tensor] | None,
+        priors: dict[int, ViewPriors],
+        planes: dict[int, PlanePriors],
+        K: torch.Tensor,
+        c2w: torch.Tensor,
+        world_from_norm: torch.Tensor,
+        rng: np.random.Generator,
+    ):
+        self.views, self.images, self.normals = views, images, normals
+        self.priors, self.planes = priors, planes
+        self.K, self.c2w, self.rng = K, c2w, rng
+        self.device = K.device
+        self.world_from_norm = world_from_norm
+        self.norm_from_world = torch.linalg.inv(world_from_norm)
+        self.scale = float(self.norm_from_world[0, 0])
+        self.height, self.width = next(iter(images.values())).shape[:2]
+
+    def _rays(self, view: int, pixels: torch.Tensor) -> RayGroup:
+        """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
+        o, d = camera_rays(self.K[view], self.c2w[view], pixels)
+        ids = torch.full((len(pixels),), view, device=self.device, dtype=torch.long)
+        return RayGroup(transform_points(self.norm_from_world, o), d, ids)
+
+    def _ray_depth(self, z: torch.Tensor, dirs: torch.Tensor, view: int) -> torch.Tensor:
+        """z-depths (metres) of ``view`` along unit rays ``dirs`` -> ray distances, normalised units."""
+        return z / (dirs @ self.c2w[view, :3, 2]) * self.scale
+
+    def _tensor(self, a: np.ndarray) -> torch.Tensor:
+        return torch.as_tensor(a, device=self.device).float()
+
+    def sample(self, rays: int, prior_rays: int, plane_rays: int) -> RayBatch:
+        """One batch: ``rays`` colour rays of a random view, ``prior_rays`` of its priors (each with its
+        source ray) and ``plane_rays`` of its plane priors, where it has them."""
+        view = int(self.rng.choice(self.views))
+        idx = torch.as_tensor(self.rng.integers(0, self.width * self.height, rays), device=self.device)
+        pix = torch.stack([idx % self.width, idx // self.width], -1).float()
+        batch = RayBatch()
+        batch.groups[Group.RGB] = self._rays(view, pix)
+        batch.data[Key.RGB] = self.images[view].reshape(-1, 3)[idx]
+        batch.data[Key.WORLD_FROM_NORM] = self.world_from_norm
+        if self.normals is not None and view in self.normals:
+            batch.data[Key.NORMAL] = self.normals[view].reshape(-1, 3)[idx]
+        pri = self.priors.get(view)
+        if pri is not None and len(pri.depth) and prior_rays > 0:
+            self._add_priors(batch, view, pri, prior_rays)
+        plane = self.planes.get(view)
+        if plane is not None and plane_rays > 0:
+            sel = self.rng.integers(0, len(plane.depth), plane_rays)
+            group = self._rays(view, torch.as_tensor(plane.pixel[sel], device=self.device))
+            batch.groups[Group.PLANE] = group
+            z = torch.as_tensor(plane.depth[sel], device=self.device)
+            batch.data[Key.PLANE_DEPTH] = self._ray_depth(z, group.dirs, view)
+            batch.data[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
+        return batch
+
+    def _add_priors(self, batch: RayBatch, view: int, pri: ViewPriors, count: int) -> None:
+        sel = self.rng.integers(0, len(pri.depth), count)
+        src = pri.source
+        px_r, px_s = self._tensor(pri.pixel[sel]), self._tensor(pri.pixel_src[sel])
+        ref_rays, src_rays = self._rays(view, px_r), self._rays(src, px_s)
+        batch.groups[Group.PRIOR_REF], batch.groups[Group.PRIOR_SRC] = ref_rays, src_rays
+        data = batch.data
+        # z-depth (metres) -> distance along the unit ray, normalised units
+        data[Key.PRIOR_DEPTH] = self._ray_depth(self._tensor(pri.depth[sel]), ref_rays.dirs, view)
+        data[Key.PRIOR_DEPTH_SRC] = self._ray_depth(self._tensor(pri.depth_src[sel]), src_rays.dirs, src)
+        data[Key.PRIOR_CERTAINTY] = self._tensor(pri.certainty[sel])
+        data[Key.PRIOR_WEIGHT] = self._tensor(pri.weight[sel])
+        data[Key.PIXEL_REF], data[Key.PIXEL_SRC] = px_r, px_s
+        data[Key.K_REF], data[Key.K_SRC] = self.K[view], self.K[src]
+        data[Key.C2W_REF], data[Key.C2W_SRC] = self.c2w[view], self.c2w[src]
