@@ -23,26 +23,17 @@ class PipelineRunner:
     def run(self, ctx: JobContext) -> None:
         import torch
 
-        from sparis.data.bundle import Bundle, BundleError
-        from sparis.data.errors import DatasetError
+        from sparis.data.bundle import Bundle
         from sparis.engine.trainer import Cancelled, Progress
+        from sparis.errors import SparisError
         from sparis.mesh.codec import export_mesh, read_mesh
-        from sparis.pipeline.options import OptionError, parse_options
+        from sparis.pipeline.options import parse_options
         from sparis.pipeline.run import reconstruct
-        from sparis.priors.matching import MatcherUnavailable
 
         threads = self.threads or ctx.threads
         if threads:
             torch.set_num_threads(threads)
-        try:
-            options = parse_options(ctx.options)
-        except OptionError as err:
-            raise JobFailed(err.code, err.message, field=err.field) from None
         scene = ctx.output_dir / "scene.zarr"
-        if ctx.from_stage and (scene / "zarr.json").exists():
-            Bundle.open(scene, mode="a").reset(ctx.from_stage)
-            ctx.log(f"restart from stage {ctx.from_stage}: it and later stages are redone")
-            ctx.store.clear_from_stage(ctx.job_id)
 
         def progress(p: Progress) -> None:
             if p.phase == "warm_start":  # the stage's fraction counts rendering iterations only
@@ -54,6 +45,11 @@ class PipelineRunner:
                 ctx.log(f"training {p.iteration}/{p.total} loss {p.losses.get('total', 0):.4f}")
 
         try:
+            options = parse_options(ctx.options)
+            if ctx.from_stage and (scene / "zarr.json").exists():
+                Bundle.open(scene, mode="a").reset(ctx.from_stage)
+                ctx.log(f"restart from stage {ctx.from_stage}: it and later stages are redone")
+                ctx.store.clear_from_stage(ctx.job_id)
             reconstruct(
                 ctx.input_dir,
                 ctx.output_dir,
@@ -69,12 +65,9 @@ class PipelineRunner:
                 export_mesh(mesh, ctx.output_dir / f"mesh.{fmt}")
         except Cancelled:
             raise JobCanceled("canceled") from None
-        except DatasetError as err:
-            raise JobFailed(
-                err.code, err.message, field=err.field, file=dataset_path(err.file, ctx.input_dir)
-            ) from None
-        except (BundleError, MatcherUnavailable) as err:
-            raise JobFailed("pipeline_error", str(err)) from None
+        except SparisError as err:  # every failure a user can act on has its own code
+            file = dataset_path(err.file, ctx.input_dir) if err.file else None
+            raise JobFailed(err.code, err.message, field=err.field, file=file) from None
 
 
 class FakeRunner:

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from sparis.errors import SparisError
+
 
 class CliError(Exception):
     """A user error: printed as one line naming the file or option, exit status 2."""
@@ -76,8 +78,7 @@ def _cmd_toy(args: argparse.Namespace) -> int:
 
 
 def _cmd_bundle(args: argparse.Namespace) -> int:
-    from sparis.data.bundle import Bundle, BundleError
-    from sparis.data.errors import DatasetError
+    from sparis.data.bundle import Bundle
     from sparis.data.importers import load_dataset
     from sparis.data.sampling import SamplingConfig
     from sparis.pipeline.ingest import run_input
@@ -91,8 +92,6 @@ def _cmd_bundle(args: argparse.Namespace) -> int:
         bundle = Bundle.create(args.output, stages=NAMES, overwrite=args.overwrite)
         run_input(bundle, dataset, gt_mesh=Path(args.gt_mesh) if args.gt_mesh else None)
         run_sampling(bundle, SamplingConfig(method=method, views=args.views))
-    except (DatasetError, BundleError) as err:
-        raise CliError(str(err)) from None
     except ValueError as err:  # sampling options out of range
         raise CliError(f"--views/--sampling: {err}") from None
     print(json.dumps(bundle.summary()))
@@ -100,16 +99,13 @@ def _cmd_bundle(args: argparse.Namespace) -> int:
 
 
 def _cmd_info(args: argparse.Namespace) -> int:
-    from sparis.data.bundle import Bundle, BundleError
+    from sparis.data.bundle import Bundle
     from sparis.metrics.codec import read_metrics
 
-    try:
-        bundle = Bundle.open(args.bundle)
-        summary = bundle.summary()
-        if metrics := read_metrics(bundle):
-            summary["metrics"] = metrics
-    except BundleError as err:
-        raise CliError(str(err)) from None
+    bundle = Bundle.open(args.bundle)
+    summary = bundle.summary()
+    if metrics := read_metrics(bundle):
+        summary["metrics"] = metrics
     if args.json:
         print(json.dumps(summary, indent=1))
         return 0
@@ -129,11 +125,11 @@ def _cmd_info(args: argparse.Namespace) -> int:
 
 
 def _cmd_priors(args: argparse.Namespace) -> int:
-    from sparis.data.bundle import Bundle, BundleError
+    from sparis.data.bundle import Bundle
     from sparis.pipeline.priors import export_prior_points, run_matches, run_priors
     from sparis.priors.build import PriorConfig
     from sparis.priors.codec import prior_info
-    from sparis.priors.matching import MatcherConfig, MatcherUnavailable
+    from sparis.priors.matching import MatcherConfig
 
     matcher = MatcherConfig(
         backend=args.matcher,
@@ -148,14 +144,11 @@ def _cmd_priors(args: argparse.Namespace) -> int:
         epipolar_variant=args.epipolar_weight,
         use_angular_filter=not args.no_angular_filter,
     )
-    try:
-        bundle = Bundle.open(args.bundle, mode="a")
-        run_matches(bundle, config, progress=_progress("matching") if args.progress else None)
-        summary = run_priors(bundle, config, Path(args.normal_model) if args.normal_model else None)
-        if args.export_points:
-            export_prior_points(bundle, Path(args.export_points))
-    except (BundleError, MatcherUnavailable) as err:
-        raise CliError(str(err)) from None
+    bundle = Bundle.open(args.bundle, mode="a")
+    run_matches(bundle, config, progress=_progress("matching") if args.progress else None)
+    summary = run_priors(bundle, config, Path(args.normal_model) if args.normal_model else None)
+    if args.export_points:
+        export_prior_points(bundle, Path(args.export_points))
     stats: list[dict] = list(prior_info(bundle)["view_stats"])
     if args.json:
         print(json.dumps({"summary": summary, "views": stats}))
@@ -175,19 +168,16 @@ def _cmd_priors(args: argparse.Namespace) -> int:
 def _cameras_from(path: Path):
     """Cameras and their depth maps (None when absent) from a bundle (``.zarr``/``.zip``/URL), an
     evaluation folder (``eval/cameras.json``: the true cameras) or any supported dataset folder."""
-    from sparis.data.bundle import Bundle, BundleError
+    from sparis.data.bundle import Bundle
     from sparis.data.evaluation import is_eval_folder, read_eval
     from sparis.data.importers import load_dataset
     from sparis.metrics.evaluate import Cameras
     from sparis.pipeline.ingest import read_depth
 
     if path.suffix in (".zarr", ".zip") or "://" in str(path):
-        try:
-            b = Bundle.open(path)
-            w, h = b.image_size
-            return Cameras(b.K, b.c2w, w, h), b.extra("depth")
-        except BundleError as err:
-            raise CliError(str(err)) from None
+        b = Bundle.open(path)
+        w, h = b.image_size
+        return Cameras(b.K, b.c2w, w, h), b.extra("depth")
     if is_eval_folder(path):
         ev = read_eval(path)
         return Cameras(ev.K, ev.c2w, ev.frames[0].width, ev.frames[0].height), ev.depth_maps()
@@ -203,15 +193,11 @@ def _cameras_from(path: Path):
 
 
 def _cmd_evaluate(args: argparse.Namespace) -> int:
-    from sparis.data.errors import DatasetError
     from sparis.metrics.evaluate import EvalConfig, evaluate_meshes, range_config
     from sparis.pipeline.ingest import load_mesh
 
-    try:
-        pred, gt = load_mesh(Path(args.pred)), load_mesh(Path(args.gt))
-        cameras, depth = _cameras_from(Path(args.cameras)) if args.cameras else (None, None)
-    except DatasetError as err:
-        raise CliError(str(err)) from None
+    pred, gt = load_mesh(Path(args.pred)), load_mesh(Path(args.gt))
+    cameras, depth = _cameras_from(Path(args.cameras)) if args.cameras else (None, None)
     protocol = args.protocol or ("neuris" if cameras is not None else "none")
     if protocol != "none" and cameras is None:
         raise CliError(f"--protocol {protocol} needs --cameras INPUT")
@@ -224,19 +210,15 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def _cmd_fuse(args: argparse.Namespace) -> int:
-    from sparis.data.errors import DatasetError
     from sparis.data.importers import load_dataset
     from sparis.mesh.fusion import fuse_depth_maps
     from sparis.pipeline.ingest import read_depth
 
-    try:
-        ds = load_dataset(Path(args.input), check_images=False)
-        missing = [f.name for f in ds.frames if not f.depth]
-        if missing:
-            raise CliError(f"{args.input}: frames without depth maps: {missing[:5]}")
-        depth = np.stack([read_depth(ds.root / str(f.depth), ds.depth_scale) for f in ds.frames])
-    except DatasetError as err:
-        raise CliError(str(err)) from None
+    ds = load_dataset(Path(args.input), check_images=False)
+    missing = [f.name for f in ds.frames if not f.depth]
+    if missing:
+        raise CliError(f"{args.input}: frames without depth maps: {missing[:5]}")
+    depth = np.stack([read_depth(ds.root / str(f.depth), ds.depth_scale) for f in ds.frames])
     start = time.perf_counter()
     mesh = fuse_depth_maps(
         depth,
@@ -266,10 +248,7 @@ def _cmd_fuse(args: argparse.Namespace) -> int:
 
 
 def _cmd_reconstruct(args: argparse.Namespace) -> int:
-    from sparis.data.bundle import BundleError
-    from sparis.data.errors import DatasetError
     from sparis.pipeline.run import JobOptions, reconstruct
-    from sparis.priors.matching import MatcherUnavailable
 
     options = JobOptions(
         profile=args.profile,
@@ -298,17 +277,14 @@ def _cmd_reconstruct(args: argparse.Namespace) -> int:
                 flush=True,
             )
 
-    try:
-        metrics = reconstruct(
-            Path(args.input),
-            Path(args.output),
-            options,
-            gt_mesh=Path(args.gt_mesh) if args.gt_mesh else None,
-            report=report,
-            progress=progress,
-        )
-    except (DatasetError, BundleError, MatcherUnavailable) as err:
-        raise CliError(str(err)) from None
+    metrics = reconstruct(
+        Path(args.input),
+        Path(args.output),
+        options,
+        gt_mesh=Path(args.gt_mesh) if args.gt_mesh else None,
+        report=report,
+        progress=progress,
+    )
     print(json.dumps(metrics))
     return 0
 
@@ -347,17 +323,14 @@ def _cmd_worker(args: argparse.Namespace) -> int:
 def _cmd_mesh(args: argparse.Namespace) -> int:
     import dataclasses
 
-    from sparis.data.bundle import Bundle, BundleError
+    from sparis.data.bundle import Bundle
     from sparis.engine.checkpoint import stored_config
     from sparis.mesh.codec import export_mesh
     from sparis.pipeline.reconstruct import extract_world_mesh
 
-    try:
-        bundle = Bundle.open(args.bundle)
-        # the network's shape and the scene box are the training's: read its config, never retype it
-        recon = stored_config(bundle, device=args.device)
-    except BundleError as err:
-        raise CliError(str(err)) from None
+    bundle = Bundle.open(args.bundle)
+    # the network's shape and the scene box are the training's: read its config, never retype it
+    recon = stored_config(bundle, device=args.device)
     recon = dataclasses.replace(recon, mesh=dataclasses.replace(recon.mesh, resolution=args.resolution))
     out = Path(args.output or Path(args.bundle).with_name(f"mesh.{args.format}"))
     mesh = extract_world_mesh(bundle, recon)
@@ -554,8 +527,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args))
-    except CliError as err:
-        print(f"sparis {args.command}: error: {err}", file=sys.stderr)
+    except (CliError, SparisError) as err:  # what a user can fix; anything else is a bug: traceback
+        code = f" [{err.code}]" if isinstance(err, SparisError) else ""
+        print(f"sparis {args.command}: error: {err}{code}", file=sys.stderr)
         return 2
 
 

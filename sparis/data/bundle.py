@@ -32,6 +32,7 @@ import numpy as np
 import zarr
 import zarr.storage
 
+from sparis.errors import SparisError
 from sparis.geometry import conventions
 
 #: 2: the stage order is stored in the bundle; plane priors and the training's config are stored.
@@ -46,8 +47,13 @@ CONVENTIONS = {
 }
 
 
-class BundleError(Exception):
-    """A bundle that is missing, of another schema, or lacks a stage that was asked for."""
+class BundleError(SparisError):
+    """A bundle that is missing, of another schema, or lacks a stage that was asked for. Codes:
+    ``bundle_not_found``, ``bundle_exists``, ``bundle_schema``, ``bundle_read_only``, ``bundle_corrupt``,
+    ``stage_missing``."""
+
+    def __init__(self, message: str, code: str = "bundle_corrupt"):
+        super().__init__(code, message)
 
 
 def _array(group: zarr.Group, name: str) -> zarr.Array:
@@ -110,7 +116,8 @@ class Bundle:
         if not stages or len(set(stages)) != len(stages):
             raise ValueError(f"stages must be distinct names, got {list(stages)}")
         if not overwrite and _exists(url, storage_options):
-            raise BundleError(f"{url}: a bundle already exists (pass overwrite to replace it)")
+            msg = f"{url}: a bundle already exists (pass overwrite to replace it)"
+            raise BundleError(msg, "bundle_exists")
         group = zarr.open_group(url, mode="w", storage_options=_options(url, storage_options))
         attrs = {
             "schema_version": SCHEMA_VERSION,
@@ -131,15 +138,18 @@ class Bundle:
         try:
             if url.endswith(".zip"):
                 if mode != "r":
-                    raise BundleError(f"{url}: zip bundles are read-only")
+                    raise BundleError(f"{url}: zip bundles are read-only", "bundle_read_only")
                 group = zarr.open_group(zarr.storage.ZipStore(url, mode="r"), mode="r")
             else:
                 group = zarr.open_group(url, mode=mode, storage_options=_options(url, storage_options))
         except (FileNotFoundError, zarr.errors.GroupNotFoundError, zipfile.BadZipFile) as err:
-            raise BundleError(f"{url}: not a scene bundle ({err})") from None
+            raise BundleError(f"{url}: not a scene bundle ({err})", "bundle_not_found") from None
         version = group.attrs.get("schema_version")
         if version != SCHEMA_VERSION:
-            raise BundleError(f"{url}: schema_version {version!r}, this Sparis reads {SCHEMA_VERSION}")
+            raise BundleError(
+                f"{url}: schema_version {version!r}, this Sparis reads {SCHEMA_VERSION} (run the job again)",
+                "bundle_schema",
+            )
         return cls(group, url)
 
     # --- stages ------------------------------------------------------------------------------------
@@ -202,7 +212,8 @@ class Bundle:
 
     def require(self, stage: str) -> zarr.Group:
         if not self.is_complete(stage):
-            raise BundleError(f"{self.url}: stage {stage!r} is {self.status(stage)}; run it first")
+            msg = f"{self.url}: stage {stage!r} is {self.status(stage)}; run it first"
+            raise BundleError(msg, "stage_missing")
         group = self.group[stage]
         assert isinstance(group, zarr.Group)
         return group
@@ -270,7 +281,7 @@ class Bundle:
         """``(4, 4)`` normalised -> input world (set by the sampling stage from the selected cameras)."""
         norm = _attr(self.group, "normalisation")
         if norm is None:
-            raise BundleError(f"{self.url}: no normalisation yet; run the sampling stage")
+            raise BundleError(f"{self.url}: no normalisation yet; run the sampling stage", "stage_missing")
         return np.asarray(norm["world_from_normalised"], dtype=np.float64)
 
     def sampling(self) -> Sampling:

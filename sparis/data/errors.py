@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from sparis.errors import SparisError
 
-class DatasetError(ValueError):
+
+class DatasetError(SparisError, ValueError):
     """A dataset that cannot be imported. ``str()`` reads ``file: field: message``.
 
     Codes (stable, also used by the service): ``unknown_format``, ``missing_file``, ``invalid_field``,
@@ -13,17 +15,6 @@ class DatasetError(ValueError):
     ``non_rigid_pose``, ``duplicate_name``, ``unsupported_camera_model``, ``path_escapes_dataset``,
     ``mixed_image_sizes``, ``no_views``, ``image_too_large``.
     """
-
-    def __init__(self, code: str, message: str, *, file: str | Path | None = None, field: str | None = None):
-        self.code = code
-        self.message = message
-        self.file = str(file) if file is not None else None
-        self.field = field
-        parts = [p for p in (self.file, field, message) if p]
-        super().__init__(": ".join(parts))
-
-    def to_dict(self) -> dict[str, str | None]:
-        return {"code": self.code, "message": self.message, "file": self.file, "field": self.field}
 
 
 def resolve_inside(root: Path, relative: str, *, file: str | Path, field: str) -> Path:

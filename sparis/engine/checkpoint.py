@@ -97,7 +97,7 @@ def model_state(bundle: Bundle, device: torch.device) -> dict[str, Any]:
     """The model weights of the training stage's last checkpoint (finished or interrupted)."""
     group = _group(bundle, complete=False)
     if group is None or "checkpoint" not in group:
-        raise BundleError(f"{bundle.url}: stage 'training' has no checkpoint; run it first")
+        raise BundleError(f"{bundle.url}: stage 'training' has no checkpoint; run it first", "stage_missing")
     blob = read_array(group, "checkpoint").tobytes()
     return torch.load(io.BytesIO(blob), map_location=device, weights_only=False)["model"]
 

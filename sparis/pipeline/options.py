@@ -10,6 +10,8 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
+from sparis.errors import SparisError
+
 #: Method profiles (:data:`sparis.engine.config.PROFILES`; a test keeps the two lists equal).
 PROFILE_NAMES = ("smoke", "fast", "paper")
 #: Loss ablations (:data:`sparis.engine.config.ABLATIONS`; a test keeps the two lists equal).
@@ -50,12 +52,11 @@ class JobOptions:
     device: str = _opt("auto", "torch device: auto (cuda if available), cpu, cuda, cuda:N")
 
 
-class OptionError(ValueError):
+class OptionError(SparisError, ValueError):
     """An option a user gave is unknown or has a wrong value; ``field`` names it."""
 
     def __init__(self, code: str, field: str, message: str):
-        super().__init__(f"{field}: {message}")
-        self.code, self.field, self.message = code, field, message
+        super().__init__(code, message, field=field)
 
 
 def _type_name(annotation: str) -> str:

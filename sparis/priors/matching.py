@@ -26,6 +26,8 @@ import cv2
 import numpy as np
 import torch
 
+from sparis.errors import SparisError
+
 BACKENDS = ("xfeat", "sift", "onnx")
 XFEAT_MATCHERS = ("guided", "lighterglue", "star")
 
@@ -128,8 +130,12 @@ def refine_subpixel(
     return Matches(m.xy_a[ok], moved[ok].astype(np.float32), m.certainty[ok])
 
 
-class MatcherUnavailable(RuntimeError):
-    """A backend that cannot run here; the message says what to install or supply."""
+class MatcherUnavailable(SparisError, RuntimeError):
+    """A backend (or a user-supplied model) that cannot run here; the message says what to install or
+    supply. Code ``matcher_unavailable``."""
+
+    def __init__(self, message: str):
+        super().__init__("matcher_unavailable", message)
 
 
 class SiftMatcher:

@@ -101,3 +101,9 @@ def test_cli_bundle_from_nerfstudio_matches_toy_poses(tmp_path, capsys):
     assert "missing: not a folder" in capsys.readouterr().err
     assert main(["bundle", str(root), "--output", str(out)]) == 2
     assert "already exists" in capsys.readouterr().err
+    # every error a user can act on is caught once, with its stable code
+    assert main(["info", str(tmp_path / "nothing.zarr")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.endswith("[bundle_not_found]\n") and "Traceback" not in err
+    assert main(["mesh", str(out)]) == 2  # sampled, never trained
+    assert "stage 'training' is missing; run it first [stage_missing]" in capsys.readouterr().err
