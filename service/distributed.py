@@ -1,7 +1,7 @@
 """Distributed mode: jobs run on Celery workers (Redis or RabbitMQ broker) instead of the embedded
 executor. The job store (PostgreSQL, or SQLite on one machine) stays the source of truth; a queue
 message carries only a job id. The task code is the embedded executor's: a spawned child runs
-:func:`service.worker.execute` (CUDA is never initialised in a forked process).
+:func:`service.job_process.execute` (CUDA is never initialised in a forked process).
 
 Recovery does not depend on the broker's redelivery (Redis redelivers an unacknowledged message only
 after its visibility timeout, hours for GPU jobs): the API re-queues a running job whose heartbeat is
@@ -11,7 +11,6 @@ older than ``lease_s`` and sends it again; a late duplicate message finds the jo
 from __future__ import annotations
 
 import logging
-import multiprocessing
 import os
 import socket
 import time
@@ -20,9 +19,10 @@ from typing import Any
 from celery import Celery
 
 from service.executor import Executor
+from service.job_process import MAX_ATTEMPTS
 from service.settings import Settings
-from service.store import JobStore
-from service.worker import MAX_ATTEMPTS, child_main, settle
+from service.store import JobStore, Status
+from service.supervisor import JobProcess
 
 log = logging.getLogger("sparis.distributed")
 TASK = "sparis.run_job"
@@ -76,26 +76,11 @@ def run_claimed(settings: Settings, job_id: str, worker: str) -> str | None:
         log.info("job %s is not queued (taken, finished or deleted): nothing to do", job_id)
         return None
     store.log(job_id, f"started on {worker}")
-    process = multiprocessing.get_context("spawn").Process(
-        target=child_main, args=(settings.model_dump(mode="json"), job_id), name=f"sparis-job-{job_id[:8]}"
-    )
-    process.start()
-    start, cancel_seen = time.monotonic(), None
-    while process.is_alive():
-        process.join(0.5)
-        current = store.get(job_id)
-        now = time.monotonic()
-        if current is None or current["cancel_requested"] or now - start > settings.max_runtime_s:
-            cancel_seen = cancel_seen or now
-        if cancel_seen is not None and now - cancel_seen > settings.cancel_grace_s and process.is_alive():
-            process.terminate()
-            process.join(5)
-            if process.is_alive():
-                process.kill()
-    process.join()
-    return settle(
-        store, settings, job_id, process.exitcode, time.monotonic() - start > settings.max_runtime_s
-    )
+    run = JobProcess(settings, job_id).start()
+    while run.is_alive():
+        run.join(0.5)
+        run.police(store.get(job_id))
+    return run.settle(store)
 
 
 class CeleryExecutor(Executor):
@@ -110,7 +95,7 @@ class CeleryExecutor(Executor):
         self.celery = make_celery(settings)
 
     def busy(self) -> int:
-        return self.store.count("running")
+        return self.store.count(Status.RUNNING)
 
     def tick(self) -> None:
         self.recover()
@@ -132,7 +117,7 @@ class CeleryExecutor(Executor):
         for job in self.store.stale(time.time() - self.settings.lease_s):
             if job["attempts"] >= MAX_ATTEMPTS:
                 message = f"the job's worker was lost {job['attempts']} times"
-                self.store.finish(job["id"], "failed", {"code": "worker_lost", "message": message})
+                self.store.finish(job["id"], Status.FAILED, {"code": "worker_lost", "message": message})
                 continue
             self.store.requeue(job["id"])
             self.store.log(

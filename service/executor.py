@@ -5,28 +5,15 @@ server picks up where the old one died."""
 from __future__ import annotations
 
 import logging
-import multiprocessing
 import os
 import socket
 import threading
-import time
-from dataclasses import dataclass
-from multiprocessing.process import BaseProcess
 
 from service.settings import Settings
-from service.store import JobStore
-from service.worker import child_main, settle
+from service.store import JobStore, Status
+from service.supervisor import JobProcess
 
 log = logging.getLogger("sparis.executor")
-
-
-@dataclass
-class _Running:
-    process: BaseProcess
-    started: float
-    cancel_seen: float | None = None
-    overtime: bool = False
-    terminated: float | None = None
 
 
 class Executor:
@@ -76,8 +63,7 @@ class EmbeddedExecutor(Executor):
     def __init__(self, settings: Settings, store: JobStore):
         super().__init__(settings, store)
         self.worker = f"embedded:{socket.gethostname()}:{os.getpid()}"
-        self._mp = multiprocessing.get_context("spawn")
-        self._running: dict[str, _Running] = {}
+        self._running: dict[str, JobProcess] = {}
 
     def busy(self) -> int:
         return len(self._running)
@@ -98,11 +84,7 @@ class EmbeddedExecutor(Executor):
         """Stop the loop; running jobs are terminated and queued again (they resume on the next start)."""
         super().stop(timeout)
         for job_id, run in list(self._running.items()):
-            run.process.terminate()
-            run.process.join(5)
-            if run.process.is_alive():
-                run.process.kill()
-                run.process.join(5)
+            run.stop()
             self.store.requeue(job_id)
             self.store.log(job_id, "server stopped: job queued again")
         self._running.clear()
@@ -116,46 +98,23 @@ class EmbeddedExecutor(Executor):
 
     def _fill(self) -> None:
         while len(self._running) < self.slots and not self._stop.is_set():
-            if not self.store.count("queued"):  # a read: no write transaction four times a second
+            if not self.store.count(Status.QUEUED):  # a read: no write transaction four times a second
                 return
             job = self.store.claim(self.worker)
             if job is None:
                 return
-            process = self._mp.Process(
-                target=child_main,
-                args=(self.settings.model_dump(mode="json"), job["id"]),
-                name=f"sparis-job-{job['id'][:8]}",
-                daemon=False,
-            )
-            process.start()
-            self._running[job["id"]] = _Running(process, time.monotonic())
-            self.store.log(job["id"], f"started on {self.worker} (pid {process.pid})")
+            run = JobProcess(self.settings, job["id"]).start()
+            self._running[job["id"]] = run
+            self.store.log(job["id"], f"started on {self.worker} (pid {run.pid})")
 
     def _reap(self) -> None:
         for job_id, run in list(self._running.items()):
-            if run.process.is_alive():
+            if run.is_alive():
                 continue
-            run.process.join()
             del self._running[job_id]
-            settle(self.store, self.settings, job_id, run.process.exitcode, run.overtime)
+            run.settle(self.store)
 
     def _police(self) -> None:
         """Terminate what was canceled and did not stop by itself, or ran past the runtime limit."""
-        now = time.monotonic()
         for job_id, run in self._running.items():
-            job = self.store.get(job_id)
-            if job is None:
-                run.cancel_seen = run.cancel_seen or now
-            elif not run.overtime and now - run.started > self.settings.max_runtime_s:
-                run.overtime = True  # no cooperative stop: the job fails with runtime_exceeded
-                run.process.terminate()
-                run.terminated = now
-                continue
-            elif job["cancel_requested"] and run.cancel_seen is None:
-                run.cancel_seen = now
-            if run.terminated is not None:
-                if now - run.terminated > 5:
-                    run.process.kill()
-            elif run.cancel_seen is not None and now - run.cancel_seen >= self.settings.cancel_grace_s:
-                run.process.terminate()
-                run.terminated = now
+            run.police(self.store.get(job_id))

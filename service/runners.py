@@ -7,9 +7,9 @@ import json
 import time
 from pathlib import Path
 
+from service.job_process import JobCanceled, JobContext, JobFailed
 from service.store import STAGES
 from service.uploads import dataset_path
-from service.worker import JobCanceled, JobContext, JobFailed
 
 MESH_FORMATS = ("ply", "obj", "glb")
 

@@ -6,7 +6,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-Status = Literal["uploading", "queued", "running", "succeeded", "failed", "canceled"]
+from service.store import Status
 
 
 class JobError(BaseModel):

@@ -14,13 +14,26 @@ import threading
 import time
 import uuid
 from collections.abc import Iterator
+from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
 from sparis.pipeline.stages import NAMES, WEIGHTS
 
-STATUSES = ("uploading", "queued", "running", "succeeded", "failed", "canceled")
-TERMINAL = ("succeeded", "failed", "canceled")
+
+class Status(StrEnum):
+    """A job's status (a ``str``: stored and served as its value)."""
+
+    UPLOADING = "uploading"
+    QUEUED = "queued"
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+    CANCELED = "canceled"
+
+
+STATUSES = tuple(Status)
+TERMINAL = (Status.SUCCEEDED, Status.FAILED, Status.CANCELED)
 #: The pipeline's stages in order, and the fraction of a whole job each takes (the stage registry).
 STAGES, STAGE_WEIGHTS = NAMES, WEIGHTS
 
@@ -132,13 +145,18 @@ class Database:
         if self.postgres:
             with self.transaction() as cur:
                 return cur.execute(text, params).fetchall()
-        return [dict(r) for r in self.conn.execute(text, params).fetchall()]
+        return [dict(r) for r in self.conn.execute(text, _plain(params)).fetchall()]
 
     def close(self) -> None:
         conn = getattr(self._local, "conn", None)
         if conn is not None:
             conn.close()
             self._local.conn = None
+
+
+def _plain(params: tuple) -> tuple:
+    """Enum members (a :class:`Status`) as their plain values: drivers adapt str subclasses unevenly."""
+    return tuple(p.value if isinstance(p, StrEnum) else p for p in params)
 
 
 def _pg_rows() -> Any:
@@ -152,7 +170,7 @@ class _Cursor:
         self.cur, self.db = cur, db
 
     def execute(self, text: str, params: tuple = ()) -> _Cursor:
-        self.cur.execute(self.db.sql(text), params)
+        self.cur.execute(self.db.sql(text), _plain(params))
         return self
 
     def fetchall(self) -> list[dict]:
@@ -208,7 +226,7 @@ class JobStore:
         with self.db.transaction() as cur:
             cur.execute(
                 "INSERT INTO jobs (id, owner, status, options, created, updated) VALUES (?, ?, ?, ?, ?, ?)",
-                (job_id, owner, "uploading", json.dumps(options), now, now),
+                (job_id, owner, Status.UPLOADING, json.dumps(options), now, now),
             )
         job = self.get(job_id)
         assert job is not None
@@ -325,7 +343,11 @@ class JobStore:
         assert status in TERMINAL
         error = error or {}
         now = time.time()
-        extra = ", progress = 1, stage_progress = 1, eta_s = 0" if status == "succeeded" else ", eta_s = NULL"
+        extra = (
+            ", progress = 1, stage_progress = 1, eta_s = 0"
+            if status == Status.SUCCEEDED
+            else ", eta_s = NULL"
+        )
         with self.db.transaction() as cur:
             cur.execute(
                 f"UPDATE jobs SET status = ?, finished = ?, updated = ?, worker = NULL, error_code = ?,"
@@ -350,14 +372,14 @@ class JobStore:
             row = cur.execute("SELECT status FROM jobs WHERE id = ?", (job_id,)).fetchone()
             if row is None:
                 return None
-            if row["status"] in ("queued", "uploading"):
+            if row["status"] in (Status.QUEUED, Status.UPLOADING):
                 cur.execute(
                     "UPDATE jobs SET status = 'canceled', finished = ?, updated = ?, eta_s = NULL"
                     " WHERE id = ?",
                     (now, now, job_id),
                 )
-                return "canceled"
-            if row["status"] == "running":
+                return Status.CANCELED
+            if row["status"] == Status.RUNNING:
                 cur.execute("UPDATE jobs SET cancel_requested = 1, updated = ? WHERE id = ?", (now, job_id))
             return str(row["status"])
 

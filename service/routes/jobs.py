@@ -18,6 +18,7 @@ from starlette.datastructures import UploadFile
 from service import uploads
 from service.auth import Principal, principal
 from service.errors import ApiError, not_found
+from service.job_process import job_paths
 from service.schemas import (
     CreateRequest,
     FileInfo,
@@ -30,8 +31,7 @@ from service.schemas import (
     job_view,
 )
 from service.storage import StorageError
-from service.store import STAGES, STATUSES, TERMINAL, JobStore
-from service.worker import job_paths
+from service.store import STAGES, STATUSES, TERMINAL, JobStore, Status
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 Caller = Annotated[Principal, Depends(principal)]
@@ -98,7 +98,7 @@ def _check_disk(request: Request) -> None:
 
 def _check_queue(request: Request) -> None:
     settings = request.app.state.settings
-    if _store(request).count("queued") >= settings.max_queued:
+    if _store(request).count(Status.QUEUED) >= settings.max_queued:
         raise ApiError(429, "queue_full", f"{settings.max_queued} jobs are waiting; try again later")
 
 
@@ -274,7 +274,7 @@ async def put_file(
     """Upload one dataset file (or ``gt_mesh.ply``/``.obj`` under the name ``_gt_mesh.ply``); idempotent:
     the same name again replaces it."""
     job = _job(request, caller, job_id)
-    if job["status"] != "uploading":
+    if job["status"] != Status.UPLOADING:
         raise ApiError(409, "wrong_state", f"job is {job['status']}; files can only be added before commit")
     settings = request.app.state.settings
     _check_disk(request)
@@ -303,7 +303,7 @@ def list_files(request: Request, caller: Caller, job_id: str) -> FileList:
 async def commit(request: Request, caller: Caller, job_id: str) -> Job:
     """Validate the uploaded dataset and queue the job (409 unless it is uploading)."""
     job = _job(request, caller, job_id)
-    if job["status"] != "uploading":
+    if job["status"] != Status.UPLOADING:
         raise ApiError(409, "wrong_state", f"job is {job['status']}, not uploading")
     return job_view(await _commit(request, job))
 
@@ -344,7 +344,7 @@ def restart(request: Request, caller: Caller, job_id: str, body: RestartRequest 
 def delete(request: Request, caller: Caller, job_id: str) -> Response:
     """Delete a job and its files (409 while it runs: cancel it first)."""
     job = _job(request, caller, job_id)
-    if job["status"] in ("running", "queued"):
+    if job["status"] in (Status.RUNNING, Status.QUEUED):
         raise ApiError(409, "wrong_state", f"job is {job['status']}; cancel it first")
     try:
         request.app.state.files.delete(job_id)
@@ -356,7 +356,7 @@ def delete(request: Request, caller: Caller, job_id: str) -> Response:
 
 def _ready(request: Request, caller: Principal, job_id: str) -> dict[str, Path]:
     job = _job(request, caller, job_id)
-    if job["status"] != "succeeded":
+    if job["status"] != Status.SUCCEEDED:
         raise ApiError(409, "not_ready", f"job is {job['status']}; results exist once it has succeeded")
     try:  # with an object store: the worker's results, fetched on the first request since it finished
         request.app.state.files.results(job_id, f"{job['finished']}")

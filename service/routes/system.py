@@ -9,14 +9,14 @@ from fastapi import APIRouter, Request
 
 from service import __version__
 from service.schemas import Health, Info, OptionInfo, OptionList
-from service.store import STAGES
+from service.store import STAGES, Status
 
 router = APIRouter(prefix="/v1", tags=["system"])
 
 
 @router.get("/health", response_model=Health)
 def health(request: Request) -> Health:
-    request.app.state.store.count("running")  # the job store answers
+    request.app.state.store.count(Status.RUNNING)  # the job store answers
     return Health(status="ok")
 
 
@@ -40,8 +40,8 @@ def info(request: Request) -> Info:
         version=__version__,
         executor=settings.executor,
         slots=settings.slots,
-        running=store.count("running"),
-        queued=store.count("queued"),
+        running=store.count(Status.RUNNING),
+        queued=store.count(Status.QUEUED),
         limits=limits,
         device=device,
         auth=settings.auth_enabled,

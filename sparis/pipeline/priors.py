@@ -17,11 +17,11 @@ from sparis.priors.build import (
     ViewPriors,
     build_view_priors,
     match_pairs,
+    pixel_points_world,
     prior_errors,
     select_pairs,
-    view_points_world,
 )
-from sparis.priors.codec import PriorSet, read_matches, read_priors, write_matches, write_priors
+from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
 from sparis.priors.matching import make_matcher
 from sparis.priors.normals import OnnxNormalEstimator
@@ -135,21 +135,32 @@ def _prior_summary(stats: list[dict[str, Any]], errors: np.ndarray | None) -> di
 
 
 def export_prior_points(bundle: Bundle, path: Path) -> Path:
-    """Write the priors of a bundle as a PLY of world points (metres) with certainty and weight."""
-    priors = list(read_priors(bundle).triangulated.values())
+    """Write every prior of a bundle as a PLY of world points (metres) with certainty, weight, view and
+    ``kind`` (the index into ``sparis.priors.codec.KINDS``: 0 triangulated, 1 plane)."""
+    prior_set = read_priors(bundle)
     K, c2w = bundle.K, bundle.c2w
-    points = [view_points_world(p, K, c2w) for p in priors]
-    colours = []
-    for p in priors:
-        img = bundle.image(p.view)
-        cols = np.clip(np.round(p.pixel[:, 0]).astype(int), 0, img.shape[1] - 1)
-        rows = np.clip(np.round(p.pixel[:, 1]).astype(int), 0, img.shape[0] - 1)
-        colours.append(img[rows, cols])
+    rows: list[tuple[int, int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+    for p in prior_set.triangulated.values():
+        rows.append((KINDS.index("triangulated"), p.view, p.pixel, p.depth, p.certainty, p.weight))
+    for v, pl in prior_set.plane.items():
+        rows.append((KINDS.index("plane"), v, pl.pixel, pl.depth, pl.certainty, np.ones_like(pl.certainty)))
+    points, colours = [], []
+    for _, view, pixel, depth, _, _ in rows:
+        points.append(pixel_points_world(view, pixel, depth, K, c2w))
+        img = bundle.image(view)
+        cols = np.clip(np.round(pixel[:, 0]).astype(int), 0, img.shape[1] - 1)
+        r = np.clip(np.round(pixel[:, 1]).astype(int), 0, img.shape[0] - 1)
+        colours.append(img[r, cols])
+
+    def cat(parts: list[np.ndarray], empty: tuple[int, ...], dtype: type = np.float32) -> np.ndarray:
+        return np.concatenate(parts) if parts else np.zeros(empty, dtype)
+
     return write_points_ply(
         path,
-        np.concatenate(points) if points else np.zeros((0, 3)),
-        np.concatenate([p.certainty for p in priors]) if priors else np.zeros(0),
-        np.concatenate([p.weight for p in priors]) if priors else np.zeros(0),
-        np.concatenate([np.full(len(p.depth), p.view) for p in priors]) if priors else np.zeros(0),
-        np.concatenate(colours) if colours else np.zeros((0, 3), np.uint8),
+        cat(points, (0, 3)),
+        cat([r[4] for r in rows], (0,)),
+        cat([r[5] for r in rows], (0,)),
+        cat([np.full(len(r[3]), r[1]) for r in rows], (0,)),
+        cat(colours, (0, 3), np.uint8),
+        cat([np.full(len(r[3]), r[0], np.uint8) for r in rows], (0,), np.uint8),
     )

@@ -239,5 +239,12 @@ def prior_errors(priors: ViewPriors, gt_depth: np.ndarray) -> np.ndarray:
 
 def view_points_world(priors: ViewPriors, K: np.ndarray, c2w: np.ndarray) -> np.ndarray:
     """``(N, 3)`` world points of a view's priors (pixel lifted by its z-depth), metres."""
-    pts = backproject(_t(K[priors.view]), _t(c2w[priors.view]), _t(priors.pixel), _t(priors.depth))
-    return pts.numpy()
+    return pixel_points_world(priors.view, priors.pixel, priors.depth, K, c2w)
+
+
+def pixel_points_world(
+    view: int, pixel: np.ndarray, depth: np.ndarray, K: np.ndarray, c2w: np.ndarray
+) -> np.ndarray:
+    """``(N, 3)`` world points (metres) of ``view``'s pixels ``(N, 2)`` lifted by their z-depths ``(N,)``;
+    K ``(V, 3, 3)``, c2w ``(V, 4, 4)`` of all views."""
+    return backproject(_t(K[view]), _t(c2w[view]), _t(pixel), _t(depth)).numpy()

@@ -13,6 +13,7 @@ _FIELDS = [
     ("certainty", "<f4", "float"),
     ("weight", "<f4", "float"),
     ("view", "<i4", "int"),
+    ("kind", "u1", "uchar"),
     ("red", "u1", "uchar"),
     ("green", "u1", "uchar"),
     ("blue", "u1", "uchar"),
@@ -26,16 +27,19 @@ def write_points_ply(
     weight: np.ndarray,
     view: np.ndarray,
     colours: np.ndarray,
+    kind: np.ndarray | None = None,
 ) -> Path:
-    """Binary little-endian PLY with per-vertex ``certainty``, ``weight``, ``view`` and colour.
+    """Binary little-endian PLY with per-vertex ``certainty``, ``weight``, ``view``, ``kind`` and colour.
 
     Args:
         points: ``(N, 3)`` world frame, metres; certainty, weight: ``(N,)``; view: ``(N,)`` reference view;
-        colours: ``(N, 3)`` uint8 RGB.
+        colours: ``(N, 3)`` uint8 RGB; kind: ``(N,)`` index into the prior set's kinds (0 triangulated,
+            1 plane; default all 0).
     """
     data = np.zeros(len(points), dtype=[(name, dt) for name, dt, _ in _FIELDS])
     data["x"], data["y"], data["z"] = points[:, 0], points[:, 1], points[:, 2]
     data["certainty"], data["weight"], data["view"] = certainty, weight, view
+    data["kind"] = 0 if kind is None else kind
     data["red"], data["green"], data["blue"] = colours[:, 0], colours[:, 1], colours[:, 2]
     header = ["ply", "format binary_little_endian 1.0", f"element vertex {len(points)}"]
     header += [f"property {ply} {name}" for name, _, ply in _FIELDS]

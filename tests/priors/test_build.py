@@ -120,8 +120,16 @@ def test_cli_priors_exports_points(room_bundle, tmp_path, capsys):
     assert out["summary"]["views"] == 20 and len(out["views"]) == 20
     cloud = trimesh.load(ply)
     props = cloud.metadata["_ply_raw"]["vertex"]["data"].dtype.names
-    assert {"certainty", "weight", "view"} <= set(props)
-    assert len(cloud.vertices) == sum(v["prior_pixels"] for v in out["views"])
+    assert {"certainty", "weight", "view", "kind"} <= set(props)
+    kind = cloud.metadata["_ply_raw"]["vertex"]["data"]["kind"]
+    # the triangulated priors, then the plane priors the room's normal maps give (counted by the stage)
+    assert (kind == 0).sum() == sum(v["prior_pixels"] for v in out["views"])
+    assert (
+        (kind == 1).sum()
+        == sum(v["plane_pixels"] for v in out["views"])
+        == out["summary"]["plane_prior_pixels"]
+    )
+    assert out["summary"]["plane_prior_pixels"] > 0
     # The points lie on the GT surfaces (world frame, metres).
     vertices, faces = room_bundle.gt_mesh()
     gt = trimesh.Trimesh(vertices, faces, process=False)

@@ -18,9 +18,9 @@ from typing import Any, Protocol
 
 from service.settings import Settings
 from service.storage import JobFiles, StorageError, Syncer
-from service.store import JobStore
+from service.store import JobStore, Status
 
-log = logging.getLogger("sparis.worker")
+log = logging.getLogger("sparis.job")
 #: Seconds between heartbeats (which also pick up a cancel request).
 HEARTBEAT_S = 2.0
 #: Least seconds between two progress writes of one stage.
@@ -152,21 +152,21 @@ def job_lock(root: Path) -> Iterator[None]:
 def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
     """Run a claimed (``running``) job to its end; returns the final status (None: not ours to run)."""
     job = store.get(job_id)
-    if job is None or job["status"] != "running":
+    if job is None or job["status"] != Status.RUNNING:
         return None
     files = settings.job_files()
     sync = Syncer(files, job_id, settings.storage_sync_s) if files.remote else None
     ctx = JobContext(store, job, settings.data_dir, threads=settings.job_threads, sync=sync)
-    status, error, fetched = "failed", None, False
+    status, error, fetched = Status.FAILED, None, False
     try:
         fetch_job(files, job_id)  # with the heartbeat running: a large download is not a lost worker
         fetched = True
         if job["attempts"] > 1:
             ctx.log(f"attempt {job['attempts']}: resuming from the last finished stage")
         load_runner(settings.runner, settings.runner_args).run(ctx)
-        status = "succeeded"
+        status = Status.SUCCEEDED
     except JobCanceled:
-        status = "canceled"
+        status = Status.CANCELED
     except JobFailed as err:
         error = err.error
         ctx.log(f"failed: {err.error['code']}: {err.error['message']}")
@@ -181,7 +181,7 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
         try:  # results reach the store before the job is marked finished, with the heartbeat running
             sync.now()
         except StorageError as err:
-            status, error = "failed", {"code": "storage_unavailable", "message": str(err)}
+            status, error = Status.FAILED, {"code": "storage_unavailable", "message": str(err)}
             ctx.log(f"failed: {err}")
     ctx.close()
     store.finish(job_id, status, error)
@@ -199,20 +199,20 @@ def settle(
     """After a job's process exited: leave a job it finished alone; otherwise fail it for running
     too long, mark it canceled, queue it again, or fail it after :data:`MAX_ATTEMPTS` deaths."""
     job = store.get(job_id)
-    if job is None or job["status"] != "running":
+    if job is None or job["status"] != Status.RUNNING:
         return job["status"] if job else None
     if overtime:
         message = f"the job ran past the limit of {settings.max_runtime_s:.0f} s"
-        store.finish(job_id, "failed", {"code": "runtime_exceeded", "message": message})
+        store.finish(job_id, Status.FAILED, {"code": "runtime_exceeded", "message": message})
     elif job["cancel_requested"]:
-        store.finish(job_id, "canceled")
+        store.finish(job_id, Status.CANCELED)
         store.log(job_id, "job canceled (process terminated)")
     elif job["attempts"] < MAX_ATTEMPTS:
         store.requeue(job_id)
         store.log(job_id, f"job process died (exit code {exitcode}); queued again")
     else:
         message = f"the job process died {job['attempts']} times (last exit code {exitcode})"
-        store.finish(job_id, "failed", {"code": "worker_crashed", "message": message})
+        store.finish(job_id, Status.FAILED, {"code": "worker_crashed", "message": message})
     settled = store.get(job_id)
     return settled["status"] if settled else None
 
