@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from service.settings import Settings
-from service.storage import JobFiles, StorageError, Syncer
+from service.storage import JobFiles, StorageError, Syncer, job_paths
 from service.store import JobStore, Status
 
 log = logging.getLogger("sparis.job")
@@ -37,11 +37,6 @@ class JobFailed(Exception):
 
 class JobCanceled(Exception):
     """The job stopped because its cancel was requested."""
-
-
-def job_paths(data_dir: Path, job_id: str) -> dict[str, Path]:
-    root = Path(data_dir) / "jobs" / job_id
-    return {"root": root, "input": root / "input", "upload": root / "upload", "output": root / "output"}
 
 
 class JobContext:

@@ -28,6 +28,13 @@ from typing import Any
 import fsspec
 
 
+def job_paths(data_dir: Path, job_id: str) -> dict[str, Path]:
+    """A job's folders under the data folder: ``root``, and in it ``upload`` (files as they arrive),
+    ``input`` (the committed dataset) and ``output`` (bundle, meshes, metrics). Defined here only."""
+    root = Path(data_dir) / "jobs" / job_id
+    return {"root": root, "input": root / "input", "upload": root / "upload", "output": root / "output"}
+
+
 class StorageError(Exception):
     """The object store could not be reached or refused an operation."""
 
@@ -62,7 +69,7 @@ class JobFiles:
         return self._fs is not None
 
     def local(self, job_id: str) -> Path:
-        return self.data_dir / "jobs" / job_id
+        return job_paths(self.data_dir, job_id)["root"]
 
     def _remote(self, job_id: str, rel: str = "") -> str:
         return f"{self._root}/jobs/{job_id}" + (f"/{rel}" if rel else "")

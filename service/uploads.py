@@ -202,7 +202,8 @@ class _Closing:
 def validate_dataset(input_dir: Path, settings: Settings) -> dict:
     """Check a committed dataset as the pipeline will read it; 4xx with the file and field, or a summary."""
     from sparis.data.errors import DatasetError
-    from sparis.data.importers import detect_format, image_size, load_dataset, read_image
+    from sparis.data.importers import detect_format, image_size, load_dataset
+    from sparis.data.readers import read_image
 
     def problem(err: DatasetError, status: int = 422) -> ApiError:
         return ApiError(

@@ -171,8 +171,8 @@ def _cameras_from(path: Path):
     from sparis.data.bundle import Bundle
     from sparis.data.evaluation import is_eval_folder, read_eval
     from sparis.data.importers import load_dataset
+    from sparis.data.readers import read_depth
     from sparis.metrics.evaluate import Cameras
-    from sparis.pipeline.ingest import read_depth
 
     if path.suffix in (".zarr", ".zip") or "://" in str(path):
         b = Bundle.open(path)
@@ -193,8 +193,8 @@ def _cameras_from(path: Path):
 
 
 def _cmd_evaluate(args: argparse.Namespace) -> int:
+    from sparis.data.readers import load_mesh
     from sparis.metrics.evaluate import EvalConfig, evaluate_meshes, range_config
-    from sparis.pipeline.ingest import load_mesh
 
     pred, gt = load_mesh(Path(args.pred)), load_mesh(Path(args.gt))
     cameras, depth = _cameras_from(Path(args.cameras)) if args.cameras else (None, None)
@@ -211,8 +211,8 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
 def _cmd_fuse(args: argparse.Namespace) -> int:
     from sparis.data.importers import load_dataset
+    from sparis.data.readers import read_depth
     from sparis.mesh.fusion import fuse_depth_maps
-    from sparis.pipeline.ingest import read_depth
 
     ds = load_dataset(Path(args.input), check_images=False)
     missing = [f.name for f in ds.frames if not f.depth]

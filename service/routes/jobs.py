@@ -18,7 +18,6 @@ from starlette.datastructures import UploadFile
 from service import uploads
 from service.auth import Principal, principal
 from service.errors import ApiError, not_found
-from service.job_process import job_paths
 from service.schemas import (
     CreateRequest,
     FileInfo,
@@ -30,7 +29,7 @@ from service.schemas import (
     job_dict,
     job_view,
 )
-from service.storage import StorageError
+from service.storage import StorageError, job_paths
 from service.store import STAGES, STATUSES, TERMINAL, JobStore, Status
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])

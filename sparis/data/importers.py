@@ -159,18 +159,3 @@ def image_size(path: Path) -> tuple[int, int]:
         raise DatasetError("missing_file", "file not found", file=path) from None
     except (OSError, PILImage.DecompressionBombError, ValueError) as err:
         raise DatasetError("unreadable_image", f"cannot read image ({err})", file=path) from None
-
-
-def read_image(path: Path, max_pixels: int | None = None) -> np.ndarray:
-    """Decode an image fully as ``(H, W, 3)`` uint8 RGB; truncated or corrupt files are a clear error."""
-    try:
-        with PILImage.open(path) as im:
-            if max_pixels is not None and im.size[0] * im.size[1] > max_pixels:
-                raise DatasetError(
-                    "image_too_large", f"{im.size[0]}x{im.size[1]} exceeds {max_pixels} pixels", file=path
-                )
-            return np.asarray(im.convert("RGB"))
-    except FileNotFoundError:
-        raise DatasetError("missing_file", "file not found", file=path) from None
-    except (OSError, PILImage.DecompressionBombError, ValueError, SyntaxError) as err:
-        raise DatasetError("unreadable_image", f"cannot decode image ({err})", file=path) from None

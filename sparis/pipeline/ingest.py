@@ -6,13 +6,12 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-import trimesh
 
 from sparis.data.bundle import Bundle
 from sparis.data.dataset import Dataset, Frame
 from sparis.data.errors import DatasetError, resolve_inside
 from sparis.data.formats.normals import read_normal_png
-from sparis.data.importers import read_image
+from sparis.data.readers import load_mesh, read_depth, read_image
 
 
 def _undistort_maps(frame: Frame) -> tuple[np.ndarray, np.ndarray] | None:
@@ -21,30 +20,6 @@ def _undistort_maps(frame: Frame) -> tuple[np.ndarray, np.ndarray] | None:
     return cv2.initUndistortRectifyMap(
         frame.K, frame.distortion, None, frame.K, (frame.width, frame.height), cv2.CV_32FC1
     )
-
-
-def read_depth(path: Path, depth_scale: float) -> np.ndarray:
-    """A z-depth map in metres from ``.npy`` (float, metres) or a 16-bit PNG (value / ``depth_scale``)."""
-    if path.suffix == ".npy":
-        try:
-            return np.load(path).astype(np.float32)
-        except (ValueError, OSError) as err:
-            raise DatasetError("invalid_field", f"not a readable .npy ({err})", file=path) from None
-    raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if raw is None or raw.ndim != 2:
-        raise DatasetError("unreadable_image", "not a single-channel depth image", file=path)
-    return raw.astype(np.float32) / np.float32(depth_scale)
-
-
-def load_mesh(path: Path) -> trimesh.Trimesh:
-    """A triangle mesh (PLY/OBJ/...) or a clear error."""
-    try:
-        mesh = trimesh.load(path, force="mesh")
-    except Exception as err:  # trimesh raises many kinds for bad files
-        raise DatasetError("invalid_field", f"cannot read mesh ({err})", file=path) from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise DatasetError("invalid_field", "no triangles in mesh", file=path)
-    return mesh
 
 
 def run_input(

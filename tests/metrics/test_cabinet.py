@@ -14,11 +14,11 @@ import trimesh
 
 from sparis.cli import main
 from sparis.data.importers import load_dataset
+from sparis.data.readers import read_depth
 from sparis.data.sampling import SamplingConfig, sample_views
 from sparis.mesh.fusion import fuse_depth_maps
 from sparis.mesh.topology import submesh
 from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
-from sparis.pipeline.ingest import read_depth
 
 CABINET = Path(__file__).resolve().parents[1] / "fixtures" / "tum-fr3-cabinet"
 #: The GT's fusion range (``sparis fuse`` defaults: readings 0.3-4 m).
