@@ -66,9 +66,8 @@ class Trainer:
         stored = read_priors(bundle)
         self.normals = self._world_normals(self._normal_maps(stored))
         use_planes = config.loss.plane > 0 and config.train.plane_rays > 0
-        prior_set = stored.for_training(use_planes)
-        self.prior_set = prior_set
-        self.priors, self.planes = prior_set.triangulated, prior_set.plane
+        self.prior_set = stored.for_training(use_planes)
+        self.priors, self.planes = self.prior_set.triangulated, self.prior_set.plane
         self.sampler = RaySampler(
             self.views,
             self.images,
