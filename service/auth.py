@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from fastapi import Request
 
 from service.errors import ApiError
+from service.store import Job
 
 
 @dataclass(frozen=True)
@@ -17,8 +18,8 @@ class Principal:
     owner: str | None  #: who owns the jobs this caller creates (None: auth is off)
     admin: bool
 
-    def may_see(self, job: dict) -> bool:
-        return self.admin or job["owner"] == self.owner
+    def may_see(self, job: Job) -> bool:
+        return self.admin or job.owner == self.owner
 
 
 def hash_token(token: str) -> str:

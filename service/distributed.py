@@ -21,7 +21,7 @@ from celery import Celery
 from service.executor import Executor
 from service.job_process import MAX_ATTEMPTS
 from service.settings import Settings
-from service.store import JobStore, Status
+from service.store import JobError, JobStore, Status
 from service.supervisor import JobProcess
 
 log = logging.getLogger("sparis.distributed")
@@ -104,25 +104,25 @@ class CeleryExecutor(Executor):
     def dispatch(self) -> int:
         sent = 0
         for job in self.store.undispatched(time.time() - self.settings.redispatch_s):
-            queue = queue_for(self.settings, job["options"])
-            self.celery.send_task(TASK, args=(job["id"],), queue=queue)
-            self.store.mark_dispatched(job["id"])
-            again = " again (still queued)" if job.get("dispatched") else ""
-            self.store.log(job["id"], f"sent to queue {queue}{again}")
+            queue = queue_for(self.settings, job.options)
+            self.celery.send_task(TASK, args=(job.id,), queue=queue)
+            self.store.mark_dispatched(job.id)
+            again = " again (still queued)" if job.dispatched else ""
+            self.store.log(job.id, f"sent to queue {queue}{again}")
             sent += 1
         return sent
 
     def recover(self) -> None:
         """Running jobs whose heartbeat stopped (their worker died) go back to the queue."""
         for job in self.store.stale(time.time() - self.settings.lease_s):
-            if job["attempts"] >= MAX_ATTEMPTS:
-                message = f"the job's worker was lost {job['attempts']} times"
-                self.store.finish(job["id"], Status.FAILED, {"code": "worker_lost", "message": message})
+            if job.attempts >= MAX_ATTEMPTS:
+                message = f"the job's worker was lost {job.attempts} times"
+                self.store.finish(job.id, Status.FAILED, JobError("worker_lost", message))
                 continue
-            self.store.requeue(job["id"])
+            self.store.requeue(job.id)
             self.store.log(
-                job["id"],
-                f"worker {job['worker']} lost (no heartbeat for {self.settings.lease_s:.0f} s); queued again",
+                job.id,
+                f"worker {job.worker} lost (no heartbeat for {self.settings.lease_s:.0f} s); queued again",
             )
 
 

@@ -75,10 +75,8 @@ class EmbeddedExecutor(Executor):
     def reconcile(self) -> None:
         """Jobs left ``running`` by a server that died go back to the queue, in their original order."""
         for job in self.store.running():
-            self.store.requeue(job["id"])
-            self.store.log(
-                job["id"], "server restarted: job queued again, resumes from its last finished stage"
-            )
+            self.store.requeue(job.id)
+            self.store.log(job.id, "server restarted: job queued again, resumes from its last finished stage")
 
     def stop(self, timeout: float = 10.0) -> None:
         """Stop the loop; running jobs are terminated and queued again (they resume on the next start)."""
@@ -103,9 +101,9 @@ class EmbeddedExecutor(Executor):
             job = self.store.claim(self.worker)
             if job is None:
                 return
-            run = JobProcess(self.settings, job["id"]).start()
-            self._running[job["id"]] = run
-            self.store.log(job["id"], f"started on {self.worker} (pid {run.pid})")
+            run = JobProcess(self.settings, job.id).start()
+            self._running[job.id] = run
+            self.store.log(job.id, f"started on {self.worker} (pid {run.pid})")
 
     def _reap(self) -> None:
         for job_id, run in list(self._running.items()):

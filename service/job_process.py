@@ -18,7 +18,7 @@ from typing import Any, Protocol
 
 from service.settings import Settings
 from service.storage import JobFiles, StorageError, Syncer, job_paths
-from service.store import JobStore, Status
+from service.store import Job, JobError, JobStore, Status
 
 log = logging.getLogger("sparis.job")
 #: Seconds between heartbeats (which also pick up a cancel request).
@@ -32,7 +32,7 @@ class JobFailed(Exception):
 
     def __init__(self, code: str, message: str, field: str | None = None, file: str | None = None):
         super().__init__(message)
-        self.error = {"code": code, "message": message, "field": field, "file": file}
+        self.error = JobError(code, message, field, file)
 
 
 class JobCanceled(Exception):
@@ -45,21 +45,21 @@ class JobContext:
     def __init__(
         self,
         store: JobStore,
-        job: dict,
+        job: Job,
         data_dir: Path,
         threads: int | None = None,
         sync: Syncer | None = None,
     ):
-        self.store, self.job_id = store, job["id"]
+        self.store, self.job_id = store, job.id
         self.sync = sync  #: pushes output/ to the object store (None: no object store)
         self.threads = threads  #: torch threads for the job (None: torch's default)
-        self.options: dict[str, Any] = job["options"]
-        self.from_stage: str | None = job["from_stage"]
+        self.options: dict[str, Any] = job.options
+        self.from_stage: str | None = job.from_stage
         paths = job_paths(data_dir, self.job_id)
-        self.input_dir, self.output_dir = paths["input"], paths["output"]
-        self._root = paths["root"]
-        self._cancel = bool(job["cancel_requested"])
-        self.worker: str | None = job["worker"]
+        self.input_dir, self.output_dir = paths.input, paths.output
+        self._root = paths.root
+        self._cancel = job.cancel_requested
+        self.worker: str | None = job.worker
         self._last: dict[str, float] = {}
         self._stop = threading.Event()
         self._beat = threading.Thread(target=self._heartbeat, daemon=True)
@@ -73,13 +73,13 @@ class JobContext:
     def _heartbeat(self) -> None:
         while not self._stop.wait(HEARTBEAT_S):
             try:
-                row = self.store.beat(self.job_id, self.worker)
+                cancel = self.store.beat(self.job_id, self.worker)
             except Exception:  # a busy or briefly unreachable database must not kill the job
                 continue
-            if row is None:  # re-queued after a missed lease and maybe taken by another worker
+            if cancel is None:  # re-queued after a missed lease and maybe taken by another worker
                 log.error("job %s is no longer ours (lease lost): stopping", self.job_id)
                 os._exit(4)
-            self._cancel = bool(row["cancel_requested"])
+            self._cancel = cancel
 
     def close(self) -> None:
         self._stop.set()
@@ -103,8 +103,7 @@ class JobContext:
         if not force and now - self._last.get(stage, 0.0) < PROGRESS_EVERY_S and fraction < 1:
             return
         self._last[stage] = now
-        row = self.store.progress(self.job_id, stage, fraction, eta_s)
-        self._cancel = bool(row and row["cancel_requested"])
+        self._cancel = bool(self.store.progress(self.job_id, stage, fraction, eta_s))
         if self.sync is not None:  # between two steps of the stage: the bundle on disk is consistent
             self.sync.maybe()
 
@@ -147,36 +146,37 @@ def job_lock(root: Path) -> Iterator[None]:
 def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
     """Run a claimed (``running``) job to its end; returns the final status (None: not ours to run)."""
     job = store.get(job_id)
-    if job is None or job["status"] != Status.RUNNING:
+    if job is None or job.status != Status.RUNNING:
         return None
     files = settings.job_files()
     sync = Syncer(files, job_id, settings.storage_sync_s) if files.remote else None
     ctx = JobContext(store, job, settings.data_dir, threads=settings.job_threads, sync=sync)
-    status, error, fetched = Status.FAILED, None, False
+    status, fetched = Status.FAILED, False
+    error: JobError | None = None
     try:
         fetch_job(files, job_id)  # with the heartbeat running: a large download is not a lost worker
         fetched = True
-        if job["attempts"] > 1:
-            ctx.log(f"attempt {job['attempts']}: resuming from the last finished stage")
+        if job.attempts > 1:
+            ctx.log(f"attempt {job.attempts}: resuming from the last finished stage")
         load_runner(settings.runner, settings.runner_args).run(ctx)
         status = Status.SUCCEEDED
     except JobCanceled:
         status = Status.CANCELED
     except JobFailed as err:
         error = err.error
-        ctx.log(f"failed: {err.error['code']}: {err.error['message']}")
+        ctx.log(f"failed: {err.error.code}: {err.error.message}")
     except StorageError as err:
-        error = {"code": "storage_unavailable", "message": str(err)}
+        error = JobError("storage_unavailable", str(err))
         ctx.log(f"failed: {err}")
     except Exception as err:
         log.error("job %s failed:\n%s", job_id, traceback.format_exc())
-        error = {"code": "internal_error", "message": f"{type(err).__name__}: {err}"}
+        error = JobError("internal_error", f"{type(err).__name__}: {err}")
         ctx.log(f"failed: internal error: {type(err).__name__}: {err}")
     if sync is not None and fetched:  # (a failed fetch must not overwrite the store with a stale copy)
         try:  # results reach the store before the job is marked finished, with the heartbeat running
             sync.now()
         except StorageError as err:
-            status, error = Status.FAILED, {"code": "storage_unavailable", "message": str(err)}
+            status, error = Status.FAILED, JobError("storage_unavailable", str(err))
             ctx.log(f"failed: {err}")
     ctx.close()
     store.finish(job_id, status, error)
@@ -194,22 +194,22 @@ def settle(
     """After a job's process exited: leave a job it finished alone; otherwise fail it for running
     too long, mark it canceled, queue it again, or fail it after :data:`MAX_ATTEMPTS` deaths."""
     job = store.get(job_id)
-    if job is None or job["status"] != Status.RUNNING:
-        return job["status"] if job else None
+    if job is None or job.status != Status.RUNNING:
+        return job.status if job else None
     if overtime:
         message = f"the job ran past the limit of {settings.max_runtime_s:.0f} s"
-        store.finish(job_id, Status.FAILED, {"code": "runtime_exceeded", "message": message})
-    elif job["cancel_requested"]:
+        store.finish(job_id, Status.FAILED, JobError("runtime_exceeded", message))
+    elif job.cancel_requested:
         store.finish(job_id, Status.CANCELED)
         store.log(job_id, "job canceled (process terminated)")
-    elif job["attempts"] < MAX_ATTEMPTS:
+    elif job.attempts < MAX_ATTEMPTS:
         store.requeue(job_id)
         store.log(job_id, f"job process died (exit code {exitcode}); queued again")
     else:
-        message = f"the job process died {job['attempts']} times (last exit code {exitcode})"
-        store.finish(job_id, Status.FAILED, {"code": "worker_crashed", "message": message})
+        message = f"the job process died {job.attempts} times (last exit code {exitcode})"
+        store.finish(job_id, Status.FAILED, JobError("worker_crashed", message))
     settled = store.get(job_id)
-    return settled["status"] if settled else None
+    return settled.status if settled else None
 
 
 def _watch_parent() -> None:
@@ -241,5 +241,5 @@ def child_main(settings_data: dict, job_id: str) -> None:
     settings = Settings(**settings_data)
     lower_priority(settings)
     store = JobStore(settings.resolved_database_url())
-    with job_lock(job_paths(settings.data_dir, job_id)["root"]):
+    with job_lock(job_paths(settings.data_dir, job_id).root):
         execute(store, settings, job_id)

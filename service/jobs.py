@@ -16,8 +16,8 @@ from service import uploads
 from service.auth import Principal
 from service.errors import ApiError, not_found
 from service.settings import Settings
-from service.storage import JobFiles, StorageError, job_paths
-from service.store import STAGES, TERMINAL, JobStore, Status
+from service.storage import JobFiles, JobPaths, StorageError, job_paths
+from service.store import STAGES, TERMINAL, Job, JobStore, Status
 
 FORM_PARTS = {"files", "archive", "options", "gt_mesh"}
 
@@ -30,7 +30,7 @@ class Jobs:
 
     # --- lookups and checks ----------------------------------------------------------------------------
 
-    def owned(self, caller: Principal, job_id: str) -> dict:
+    def owned(self, caller: Principal, job_id: str) -> Job:
         """The job, if the caller may see it (404 when it does not exist, 403 when it is another's)."""
         job = self.store.get(job_id)
         if job is None:
@@ -39,13 +39,13 @@ class Jobs:
             raise ApiError(403, "forbidden", "this job belongs to another token")
         return job
 
-    def reload(self, job: dict) -> dict:
-        fresh = self.store.get(job["id"])
+    def reload(self, job: Job) -> Job:
+        fresh = self.store.get(job.id)
         if fresh is None:
             raise not_found()
         return fresh
 
-    def paths(self, job_id: str) -> dict[str, Path]:
+    def paths(self, job_id: str) -> JobPaths:
         return job_paths(self.settings.data_dir, job_id)
 
     def check_disk(self) -> None:
@@ -71,11 +71,11 @@ class Jobs:
 
     # --- submission ------------------------------------------------------------------------------------
 
-    def create_empty(self, options: Any, caller: Principal) -> dict:
+    def create_empty(self, options: Any, caller: Principal) -> Job:
         """A job with no files yet (the resumable path: files one by one, then commit)."""
         return self.store.create(self.options(options), caller.owner)
 
-    async def submit(self, form: FormData, caller: Principal) -> dict:
+    async def submit(self, form: FormData, caller: Principal) -> Job:
         """A one-shot multipart submission: files or one archive, options, an optional GT mesh; validated
         and queued at once when it has files. A submission that fails leaves nothing behind."""
         unknown = sorted(set(form.keys()) - FORM_PARTS)
@@ -108,30 +108,30 @@ class Jobs:
         if files or archives:
             self.check_queue()
         job = self.store.create(options, caller.owner)
-        paths = self.paths(job["id"])
+        paths = self.paths(job.id)
         try:
             budget = self.settings.max_upload_bytes
             for name, part in zip(names, files, strict=True):
                 size, sha = await run_in_threadpool(
-                    uploads.write_file, part.file, paths["input"] / name, budget, name
+                    uploads.write_file, part.file, paths.input / name, budget, name
                 )
                 budget -= size
-                self.store.put_file(job["id"], name, size, sha)
+                self.store.put_file(job.id, name, size, sha)
             if archives:
                 name = uploads.safe_name(archives[0].filename or "archive.zip", field="archive")
-                dest = paths["upload"] / Path(name).name
+                dest = paths.upload / Path(name).name
                 size, sha = await run_in_threadpool(uploads.write_file, archives[0].file, dest, budget, name)
-                self.store.put_file(job["id"], f"archive:{Path(name).name}", size, sha)
-                await run_in_threadpool(self._extract, job["id"], dest, paths["input"])
+                self.store.put_file(job.id, f"archive:{Path(name).name}", size, sha)
+                await run_in_threadpool(self._extract, job.id, dest, paths.input)
             if isinstance(mesh, UploadFile):
-                dest = paths["root"] / f"gt_mesh{Path(mesh.filename or '').suffix.lower()}"
+                dest = paths.root / f"gt_mesh{Path(mesh.filename or '').suffix.lower()}"
                 await run_in_threadpool(uploads.write_file, mesh.file, dest, budget, "gt_mesh")
             if files or archives:
                 job = await self.commit(job)
         except ApiError:
             # a one-shot submission that fails validation leaves nothing behind
-            self.store.delete(job["id"])
-            uploads.remove_tree(paths["root"])
+            self.store.delete(job.id)
+            uploads.remove_tree(paths.root)
             raise
         return job
 
@@ -140,97 +140,93 @@ class Jobs:
             self.store.put_file(job_id, name, size, sha)
 
     async def put_file(
-        self, job: dict, name: str, body: AsyncIterator[bytes], sha256: str | None
+        self, job: Job, name: str, body: AsyncIterator[bytes], sha256: str | None
     ) -> tuple[str, int, str]:
         """One dataset file (or the GT mesh as ``_gt_mesh.ply``/``.obj``) of an uploading job; the same
         name again replaces it. Returns the stored name, size and sha256."""
-        if job["status"] != Status.UPLOADING:
-            raise ApiError(
-                409, "wrong_state", f"job is {job['status']}; files can only be added before commit"
-            )
+        if job.status != Status.UPLOADING:
+            raise ApiError(409, "wrong_state", f"job is {job.status}; files can only be added before commit")
         self.check_disk()
         name = uploads.safe_name(name)
-        paths = self.paths(job["id"])
+        paths = self.paths(job.id)
         if name in ("_gt_mesh.ply", "_gt_mesh.obj"):
-            dest = paths["root"] / f"gt_mesh{Path(name).suffix}"
+            dest = paths.root / f"gt_mesh{Path(name).suffix}"
         else:
-            dest = paths["input"] / name
-        existing = {f["name"]: f["size"] for f in self.store.files(job["id"])}
-        budget = self.settings.max_upload_bytes - (self.store.upload_bytes(job["id"]) - existing.get(name, 0))
+            dest = paths.input / name
+        existing = {f["name"]: f["size"] for f in self.store.files(job.id)}
+        budget = self.settings.max_upload_bytes - (self.store.upload_bytes(job.id) - existing.get(name, 0))
         size, sha = await uploads.write_stream(body, dest, budget, name, sha256)
-        self.store.put_file(job["id"], name, size, sha)
+        self.store.put_file(job.id, name, size, sha)
         return name, size, sha
 
-    async def commit(self, job: dict) -> dict:
+    async def commit(self, job: Job) -> Job:
         """Validate what was uploaded and queue the job; a failed validation leaves the upload in place."""
-        if job["status"] != Status.UPLOADING:
-            raise ApiError(409, "wrong_state", f"job is {job['status']}, not uploading")
-        paths = self.paths(job["id"])
+        if job.status != Status.UPLOADING:
+            raise ApiError(409, "wrong_state", f"job is {job.status}, not uploading")
+        paths = self.paths(job.id)
         self.check_queue()
-        if not paths["input"].is_dir():
+        if not paths.input.is_dir():
             raise ApiError(409, "no_files", "no dataset files were uploaded")
-        summary = await run_in_threadpool(uploads.validate_dataset, paths["input"], self.settings)
-        gt = sorted(paths["root"].glob("gt_mesh.*"))
+        summary = await run_in_threadpool(uploads.validate_dataset, paths.input, self.settings)
+        gt = sorted(paths.root.glob("gt_mesh.*"))
         if gt:
             summary["gt_mesh"] = await run_in_threadpool(uploads.validate_mesh, gt[0])
-        summary["bytes"] = self.store.upload_bytes(job["id"])
+        summary["bytes"] = self.store.upload_bytes(job.id)
         if self.files.remote:  # workers read the input from the object store
             try:
                 for part in ["input", *(g.name for g in gt)]:
-                    await run_in_threadpool(self.files.push, job["id"], part)
+                    await run_in_threadpool(self.files.push, job.id, part)
             except StorageError as err:
                 raise ApiError(503, "storage_unavailable", f"{err}; nothing was queued, try again") from None
-        if not self.store.queue(job["id"], summary):
+        if not self.store.queue(job.id, summary):
             raise ApiError(409, "wrong_state", "job is no longer uploading")
-        self.store.log(job["id"], f"queued: {summary['views']} views ({summary['format']})")
+        self.store.log(job.id, f"queued: {summary['views']} views ({summary['format']})")
         self.executor.notify()
         return self.reload(job)
 
     # --- control ---------------------------------------------------------------------------------------
 
-    def cancel(self, job: dict) -> dict:
+    def cancel(self, job: Job) -> Job:
         """A queued job ends now; a running one stops at its next check (then is terminated)."""
-        if job["status"] in TERMINAL:
-            raise ApiError(409, "wrong_state", f"job already {job['status']}")
-        self.store.request_cancel(job["id"])
-        self.store.log(job["id"], "cancel requested")
+        if job.status in TERMINAL:
+            raise ApiError(409, "wrong_state", f"job already {job.status}")
+        self.store.request_cancel(job.id)
+        self.store.log(job.id, "cancel requested")
         self.executor.notify()
         return self.reload(job)
 
-    def restart(self, job: dict, from_stage: str | None) -> dict:
+    def restart(self, job: Job, from_stage: str | None) -> Job:
         """Queue a finished job again: it resumes from its last finished stage, or redoes ``from_stage``."""
         if from_stage is not None and from_stage not in STAGES:
             raise ApiError(
                 422, "invalid_stage", f"from_stage must be one of {', '.join(STAGES)}", field="from_stage"
             )
-        if job["status"] not in TERMINAL:
-            raise ApiError(
-                409, "wrong_state", f"job is {job['status']}; only a finished job can be restarted"
-            )
+        if job.status not in TERMINAL:
+            raise ApiError(409, "wrong_state", f"job is {job.status}; only a finished job can be restarted")
         self.check_queue()
-        if not self.store.queue(job["id"], from_stage=from_stage):
+        if not self.store.queue(job.id, from_stage=from_stage):
             raise ApiError(409, "wrong_state", "job changed state; try again")
-        self.store.log(job["id"], f"restarted{f' from stage {from_stage}' if from_stage else ''}")
-        (self.paths(job["id"])["root"] / "bundle.zip").unlink(missing_ok=True)
+        self.store.log(job.id, f"restarted{f' from stage {from_stage}' if from_stage else ''}")
+        (self.paths(job.id).root / "bundle.zip").unlink(missing_ok=True)
         self.executor.notify()
         return self.reload(job)
 
-    def delete(self, job: dict) -> None:
+    def delete(self, job: Job) -> None:
         """A job and its files (409 while it runs: cancel it first)."""
-        if job["status"] in (Status.RUNNING, Status.QUEUED):
-            raise ApiError(409, "wrong_state", f"job is {job['status']}; cancel it first")
+        if job.status in (Status.RUNNING, Status.QUEUED):
+            raise ApiError(409, "wrong_state", f"job is {job.status}; cancel it first")
         try:
-            self.files.delete(job["id"])
+            self.files.delete(job.id)
         except StorageError as err:
             raise ApiError(503, "storage_unavailable", f"{err}; the job is kept, delete again") from None
-        self.store.delete(job["id"])
+        self.store.delete(job.id)
 
-    def ready(self, job: dict) -> dict[str, Path]:
+    def ready(self, job: Job) -> JobPaths:
         """The folders of a succeeded job, its results local (fetched from the object store if needed)."""
-        if job["status"] != Status.SUCCEEDED:
-            raise ApiError(409, "not_ready", f"job is {job['status']}; results exist once it has succeeded")
+        if job.status != Status.SUCCEEDED:
+            raise ApiError(409, "not_ready", f"job is {job.status}; results exist once it has succeeded")
         try:
-            self.files.results(job["id"], f"{job['finished']}")
+            self.files.results(job.id, f"{job.finished}")
         except StorageError as err:
             raise ApiError(503, "storage_unavailable", str(err)) from None
-        return self.paths(job["id"])
+        return self.paths(job.id)

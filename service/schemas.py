@@ -6,6 +6,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from service.store import Job as StoredJob
 from service.store import Status
 
 
@@ -105,23 +106,19 @@ class CreateRequest(BaseModel):
     options: dict[str, Any] = Field(default_factory=dict)
 
 
-def job_dict(job: dict) -> dict[str, Any]:
+def job_dict(job: StoredJob) -> dict[str, Any]:
     """A stored job as the :class:`Job` body, built without pydantic (the hot polling path)."""
-    body = {k: job[k] for k in _JOB_FIELDS}
+    body = {k: getattr(job, k) for k in _JOB_FIELDS}
+    error = job.error
     body["error"] = (
-        {
-            "code": job["error_code"],
-            "message": job["error_message"] or "",
-            "field": job["error_field"],
-            "file": job["error_file"],
-        }
-        if job.get("error_code")
+        {"code": error.code, "message": error.message, "field": error.field, "file": error.file}
+        if error
         else None
     )
     return body
 
 
-def job_view(job: dict) -> Job:
+def job_view(job: StoredJob) -> Job:
     return Job(**job_dict(job))
 
 

@@ -23,16 +23,23 @@ import shutil
 import threading
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import fsspec
 
 
-def job_paths(data_dir: Path, job_id: str) -> dict[str, Path]:
-    """A job's folders under the data folder: ``root``, and in it ``upload`` (files as they arrive),
-    ``input`` (the committed dataset) and ``output`` (bundle, meshes, metrics). Defined here only."""
+class JobPaths(NamedTuple):
+    """A job's folders under the data folder. Defined here only."""
+
+    root: Path
+    input: Path  #: the committed dataset
+    upload: Path  #: archives as they arrive
+    output: Path  #: bundle, meshes, metrics
+
+
+def job_paths(data_dir: Path, job_id: str) -> JobPaths:
     root = Path(data_dir) / "jobs" / job_id
-    return {"root": root, "input": root / "input", "upload": root / "upload", "output": root / "output"}
+    return JobPaths(root, root / "input", root / "upload", root / "output")
 
 
 class StorageError(Exception):
@@ -69,7 +76,7 @@ class JobFiles:
         return self._fs is not None
 
     def local(self, job_id: str) -> Path:
-        return job_paths(self.data_dir, job_id)["root"]
+        return job_paths(self.data_dir, job_id).root
 
     def _remote(self, job_id: str, rel: str = "") -> str:
         return f"{self._root}/jobs/{job_id}" + (f"/{rel}" if rel else "")

@@ -14,6 +14,7 @@ import threading
 import time
 import uuid
 from collections.abc import Iterator
+from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
 from typing import Any
@@ -185,15 +186,82 @@ class _Cursor:
         return self.cur.rowcount
 
 
-def _job(row: dict | None) -> dict | None:
-    if row is None:
-        return None
-    job = dict(row)
-    job["options"] = json.loads(job["options"])
-    job["input"] = json.loads(job["input"]) if job["input"] else None
-    job["timings"] = json.loads(job["timings"])
-    job["cancel_requested"] = bool(job["cancel_requested"])
-    return job
+@dataclass(frozen=True, slots=True)
+class JobError:
+    """Why a job failed: a stable code, a message, and where in the dataset when it was the input."""
+
+    code: str
+    message: str
+    field: str | None = None
+    file: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Job:
+    """One job as the store holds it (a snapshot: read it again to see later changes)."""
+
+    id: str
+    owner: str | None  #: the token digest that created it (None: auth off)
+    status: Status
+    stage: str | None  #: the stage running or last run
+    stage_progress: float  #: 0..1 within the stage
+    progress: float  #: 0..1 over the whole job; never goes down
+    eta_s: float | None
+    options: dict[str, Any]
+    input: dict[str, Any] | None  #: the validated input's summary (None until committed)
+    timings: dict[str, float]  #: seconds per finished stage
+    error: JobError | None
+    attempts: int  #: times a process started it (resumes count)
+    cancel_requested: bool
+    from_stage: str | None  #: redo this stage and later ones on the next run (None: resume)
+    worker: str | None  #: who holds its lease while running
+    heartbeat: float | None
+    created: float
+    updated: float
+    queued_at: float | None
+    started: float | None
+    finished: float | None
+    dispatched: float | None  #: when last handed to the distributed queue
+
+    @classmethod
+    def from_row(cls, row: dict) -> Job:
+        error = None
+        if row["error_code"]:
+            error = JobError(
+                row["error_code"], row["error_message"] or "", row["error_field"], row["error_file"]
+            )
+        return cls(
+            id=row["id"],
+            owner=row["owner"],
+            status=Status(row["status"]),
+            stage=row["stage"],
+            stage_progress=row["stage_progress"],
+            progress=row["progress"],
+            eta_s=row["eta_s"],
+            options=json.loads(row["options"]),
+            input=json.loads(row["input"]) if row["input"] else None,
+            timings=json.loads(row["timings"]),
+            error=error,
+            attempts=row["attempts"],
+            cancel_requested=bool(row["cancel_requested"]),
+            from_stage=row["from_stage"],
+            worker=row["worker"],
+            heartbeat=row["heartbeat"],
+            created=row["created"],
+            updated=row["updated"],
+            queued_at=row["queued_at"],
+            started=row["started"],
+            finished=row["finished"],
+            dispatched=row["dispatched"],
+        )
+
+    @property
+    def terminal(self) -> bool:
+        return self.status in TERMINAL
+
+
+def _jobs(rows: list[dict]) -> list[Job]:
+    return [Job.from_row(r) for r in rows]
 
 
 class JobStore:
@@ -220,7 +288,7 @@ class JobStore:
 
     # --- jobs ---------------------------------------------------------------------------------------
 
-    def create(self, options: dict, owner: str | None) -> dict:
+    def create(self, options: dict, owner: str | None) -> Job:
         now = time.time()
         job_id = uuid.uuid4().hex
         with self.db.transaction() as cur:
@@ -232,13 +300,13 @@ class JobStore:
         assert job is not None
         return job
 
-    def get(self, job_id: str) -> dict | None:
+    def get(self, job_id: str) -> Job | None:
         rows = self.db.query("SELECT * FROM jobs WHERE id = ?", (job_id,))
-        return _job(rows[0]) if rows else None
+        return Job.from_row(rows[0]) if rows else None
 
     def list_jobs(
         self, owner: str | None = None, status: str | None = None, limit: int = 50, offset: int = 0
-    ) -> tuple[list[dict], int]:
+    ) -> tuple[list[Job], int]:
         where, params = [], []
         if owner is not None:
             where.append("owner = ?")
@@ -252,7 +320,7 @@ class JobStore:
             f"SELECT * FROM jobs {clause} ORDER BY created DESC, id LIMIT ? OFFSET ?",
             (*params, limit, offset),
         )
-        return [j for j in map(_job, rows) if j is not None], int(total)
+        return _jobs(rows), int(total)
 
     def count(self, *statuses: str) -> int:
         marks = ", ".join("?" for _ in statuses)
@@ -279,7 +347,7 @@ class JobStore:
             )
             return cur.rowcount == 1
 
-    def claim(self, worker: str, job_id: str | None = None) -> dict | None:
+    def claim(self, worker: str, job_id: str | None = None) -> Job | None:
         """Atomically take the oldest queued job (or ``job_id`` if it is queued) and mark it running."""
         now = time.time()
         pick = "SELECT id FROM jobs WHERE status = 'queued'"
@@ -301,23 +369,25 @@ class JobStore:
 
     def progress(
         self, job_id: str, stage: str, stage_progress: float, eta_s: float | None = None
-    ) -> dict | None:
-        """Record progress within a stage; overall progress is derived and never goes down."""
+    ) -> bool | None:
+        """Record progress within a stage; overall progress is derived and never goes down. Returns
+        whether a cancel was requested (None: the job is gone)."""
         fraction = min(max(stage_progress, 0.0), 1.0)
         done = sum(STAGE_WEIGHTS[s] for s in STAGES[: STAGES.index(stage)]) if stage in STAGE_WEIGHTS else 0
         overall = min(done + STAGE_WEIGHTS.get(stage, 0) * fraction, 1.0)
         now = time.time()
         with self.db.transaction() as cur:
-            return cur.execute(
+            row = cur.execute(
                 "UPDATE jobs SET stage = ?, stage_progress = ?, eta_s = ?, updated = ?, heartbeat = ?,"
                 " progress = CASE WHEN progress > ? THEN progress ELSE ? END"
                 " WHERE id = ? RETURNING cancel_requested",
                 (stage, fraction, eta_s, now, now, overall, overall, job_id),
             ).fetchone()
+        return None if row is None else bool(row["cancel_requested"])
 
-    def beat(self, job_id: str, worker: str | None = None) -> dict | None:
-        """A running job's heartbeat; returns its ``cancel_requested``, or None when the job is no longer
-        running under ``worker`` (its lease was taken away: the process must stop)."""
+    def beat(self, job_id: str, worker: str | None = None) -> bool | None:
+        """A running job's heartbeat; returns whether a cancel was requested, or None when the job is no
+        longer running under ``worker`` (its lease was taken away: the process must stop)."""
         now = time.time()
         where = "id = ? AND status = 'running'"
         params: tuple = (now, job_id)
@@ -325,9 +395,10 @@ class JobStore:
             where += " AND worker = ?"
             params += (worker,)
         with self.db.transaction() as cur:
-            return cur.execute(
+            row = cur.execute(
                 f"UPDATE jobs SET heartbeat = ? WHERE {where} RETURNING cancel_requested", params
             ).fetchone()
+        return None if row is None else bool(row["cancel_requested"])
 
     def stage_done(self, job_id: str, stage: str, seconds: float) -> None:
         with self.db.transaction() as cur:
@@ -338,10 +409,9 @@ class JobStore:
             cur.execute("UPDATE jobs SET timings = ? WHERE id = ?", (json.dumps(timings), job_id))
         self.progress(job_id, stage, 1.0)
 
-    def finish(self, job_id: str, status: str, error: dict | None = None) -> None:
+    def finish(self, job_id: str, status: Status, error: JobError | None = None) -> None:
         """running -> succeeded, failed or canceled (and queued -> canceled)."""
         assert status in TERMINAL
-        error = error or {}
         now = time.time()
         extra = (
             ", progress = 1, stage_progress = 1, eta_s = 0"
@@ -357,10 +427,10 @@ class JobStore:
                     status,
                     now,
                     now,
-                    error.get("code"),
-                    error.get("message"),
-                    error.get("field"),
-                    error.get("file"),
+                    error and error.code,
+                    error and error.message,
+                    error and error.field,
+                    error and error.file,
                     job_id,
                 ),
             )
@@ -393,14 +463,14 @@ class JobStore:
                 (now, job_id),
             )
 
-    def running(self, worker: str | None = None) -> list[dict]:
+    def running(self, worker: str | None = None) -> list[Job]:
         if worker is None:
             rows = self.db.query("SELECT * FROM jobs WHERE status = 'running'")
         else:
             rows = self.db.query("SELECT * FROM jobs WHERE status = 'running' AND worker = ?", (worker,))
-        return [j for j in map(_job, rows) if j is not None]
+        return _jobs(rows)
 
-    def undispatched(self, sent_before: float | None = None) -> list[dict]:
+    def undispatched(self, sent_before: float | None = None) -> list[Job]:
         """Queued jobs not yet handed to the distributed queue, or handed before ``sent_before`` (their
         message may be lost: a broker restarted without persistence), oldest first."""
         where = "dispatched IS NULL" if sent_before is None else "(dispatched IS NULL OR dispatched < ?)"
@@ -408,18 +478,18 @@ class JobStore:
         rows = self.db.query(
             f"SELECT * FROM jobs WHERE status = 'queued' AND {where} ORDER BY queued_at", params
         )
-        return [j for j in map(_job, rows) if j is not None]
+        return _jobs(rows)
 
     def mark_dispatched(self, job_id: str) -> None:
         with self.db.transaction() as cur:
             cur.execute("UPDATE jobs SET dispatched = ? WHERE id = ?", (time.time(), job_id))
 
-    def stale(self, heartbeat_before: float) -> list[dict]:
+    def stale(self, heartbeat_before: float) -> list[Job]:
         """Running jobs whose process stopped beating: their worker was lost."""
         rows = self.db.query(
             "SELECT * FROM jobs WHERE status = 'running' AND heartbeat < ?", (heartbeat_before,)
         )
-        return [j for j in map(_job, rows) if j is not None]
+        return _jobs(rows)
 
     def clear_from_stage(self, job_id: str) -> None:
         with self.db.transaction() as cur:

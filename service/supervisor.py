@@ -14,7 +14,7 @@ import time
 
 from service.job_process import child_main, settle
 from service.settings import Settings
-from service.store import JobStore
+from service.store import Job, JobStore
 
 #: Seconds a terminated job process gets before it is killed.
 KILL_AFTER_S = 5.0
@@ -46,7 +46,7 @@ class JobProcess:
     def is_alive(self) -> bool:
         return self.process.is_alive()
 
-    def police(self, job: dict | None, now: float | None = None) -> None:
+    def police(self, job: Job | None, now: float | None = None) -> None:
         """Apply the stop rules, given the job's current row (None: deleted)."""
         now = time.monotonic() if now is None else now
         if job is None:
@@ -55,7 +55,7 @@ class JobProcess:
             self.overtime = True  # no cooperative stop: the job fails with runtime_exceeded
             self._terminate(now)
             return
-        elif job["cancel_requested"] and self.cancel_seen is None:
+        elif job.cancel_requested and self.cancel_seen is None:
             self.cancel_seen = now
         if self.terminated is not None:
             if now - self.terminated > KILL_AFTER_S and self.process.is_alive():

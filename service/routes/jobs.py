@@ -28,6 +28,7 @@ from service.schemas import (
     job_view,
 )
 from service.store import STATUSES, TERMINAL
+from service.store import Job as StoredJob
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 Caller = Annotated[Principal, Depends(principal)]
@@ -76,17 +77,17 @@ def _jobs(request: Request) -> Jobs:
 JobsDep = Annotated[Jobs, Depends(_jobs)]
 
 
-def _owned(jobs: JobsDep, caller: Caller, job_id: str) -> dict:
+def _owned(jobs: JobsDep, caller: Caller, job_id: str) -> StoredJob:
     return jobs.owned(caller, job_id)
 
 
 #: The job of the path's ``job_id``, if the caller may see it (404 / 403 otherwise).
-OwnedJob = Annotated[dict, Depends(_owned)]
+OwnedJob = Annotated[StoredJob, Depends(_owned)]
 
 
-def _created(job: dict) -> JSONResponse:
+def _created(job: StoredJob) -> JSONResponse:
     body = job_view(job).model_dump(mode="json")
-    return JSONResponse(body, status_code=201, headers={"Location": f"/v1/jobs/{job['id']}"})
+    return JSONResponse(body, status_code=201, headers={"Location": f"/v1/jobs/{job.id}"})
 
 
 @router.post("", status_code=201, response_model=Job, openapi_extra=_MULTIPART_DOC)
@@ -161,7 +162,7 @@ async def put_file(
 
 @router.get("/{job_id}/files", response_model=FileList)
 def list_files(jobs: JobsDep, job: OwnedJob) -> FileList:
-    files = [FileInfo(**f) for f in jobs.store.files(job["id"])]
+    files = [FileInfo(**f) for f in jobs.store.files(job.id)]
     return FileList(files=files, bytes=sum(f.size for f in files))
 
 
@@ -201,16 +202,16 @@ def mesh(
     job: OwnedJob,
     format: Annotated[str, Query(pattern="^(ply|obj|glb)$")] = "ply",
 ) -> FileResponse:
-    path = jobs.ready(job)["output"] / f"mesh.{format}"
+    path = jobs.ready(job).output / f"mesh.{format}"
     if not path.exists():
         raise ApiError(404, "result_missing", f"mesh.{format} was not produced")
-    return FileResponse(path, media_type=MEDIA[format], filename=f"{job['id']}.{format}")
+    return FileResponse(path, media_type=MEDIA[format], filename=f"{job.id}.{format}")
 
 
 @router.get("/{job_id}/metrics")
 def metrics(jobs: JobsDep, job: OwnedJob) -> JSONResponse:
     """The job's metrics.json: the F-score family with a GT mesh, GT-free statistics always, timings."""
-    path = jobs.ready(job)["output"] / "metrics.json"
+    path = jobs.ready(job).output / "metrics.json"
     if not path.exists():
         raise ApiError(404, "result_missing", "metrics.json was not produced")
     return JSONResponse(json.loads(path.read_text()))
@@ -220,10 +221,10 @@ def metrics(jobs: JobsDep, job: OwnedJob) -> JSONResponse:
 async def bundle(jobs: JobsDep, job: OwnedJob) -> FileResponse:
     """The zarr scene bundle as one zip (made on first request, then kept)."""
     paths = await run_in_threadpool(jobs.ready, job)
-    target = paths["root"] / "bundle.zip"
+    target = paths.root / "bundle.zip"
     if not target.exists():
-        await run_in_threadpool(_zip_tree, paths["output"] / "scene.zarr", target)
-    return FileResponse(target, media_type="application/zip", filename=f"{job['id']}.zarr.zip")
+        await run_in_threadpool(_zip_tree, paths.output / "scene.zarr", target)
+    return FileResponse(target, media_type="application/zip", filename=f"{job.id}.zarr.zip")
 
 
 def _zip_tree(src: Path, target: Path) -> None:
@@ -244,7 +245,7 @@ def logs(
     since: Annotated[int, Query(ge=0, description="only lines after this id")] = 0,
     limit: Annotated[int, Query(ge=1, le=10000)] = 1000,
 ) -> LogList:
-    lines = jobs.store.logs(job["id"], since, limit)
+    lines = jobs.store.logs(job.id, since, limit)
     return LogList(lines=lines, next=lines[-1]["id"] if lines else since)
 
 
@@ -257,7 +258,7 @@ async def events(
 ) -> StreamingResponse:
     """Server-sent events: ``job`` (the job, on every change) and ``log`` (each new line); the stream
     ends after the job reaches a final status."""
-    store, job_id = jobs.store, job["id"]
+    store, job_id = jobs.store, job.id
 
     async def stream():
         last, cursor = None, since
@@ -274,7 +275,7 @@ async def events(
             if key != last:
                 last = key
                 yield f"event: job\ndata: {json.dumps(view)}\n\n"
-            if job["status"] in TERMINAL:
+            if job.status in TERMINAL:
                 return
             if await request.is_disconnected():
                 return

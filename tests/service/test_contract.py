@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from service.openapi import render
-from service.store import JobStore
+from service.store import JobStore, Status
 from sparis.engine.config import ABLATIONS, PROFILES
 from sparis.pipeline.options import (
     ABLATION_NAMES,
@@ -112,16 +112,16 @@ def test_store_progress_never_goes_down_and_a_job_is_claimed_once(tmp_path):
     store = JobStore(f"sqlite:///{tmp_path / 'jobs.db'}")
     assert store.migrate() == store.migrate()  # idempotent
     job = store.create({}, owner=None)
-    assert store.queue(job["id"], {"views": 1})
-    assert not store.queue(job["id"])  # already queued
-    assert store.claim("a")["status"] == "running"
+    assert store.queue(job.id, {"views": 1})
+    assert not store.queue(job.id)  # already queued
+    assert store.claim("a").status == "running"
     assert store.claim("b") is None
-    store.progress(job["id"], "training", 0.5)
-    high = store.get(job["id"])["progress"]
-    store.progress(job["id"], "matches", 0.1)  # a resumed run reports an earlier stage
-    assert store.get(job["id"])["progress"] == high
+    store.progress(job.id, "training", 0.5)
+    high = store.get(job.id).progress
+    store.progress(job.id, "matches", 0.1)  # a resumed run reports an earlier stage
+    assert store.get(job.id).progress == high
     assert high == pytest.approx(0.11 + 0.8 * 0.5)
-    store.finish(job["id"], "succeeded")
-    assert store.get(job["id"])["progress"] == 1.0
-    store.finish(job["id"], "failed")  # a finished job stays finished
-    assert store.get(job["id"])["status"] == "succeeded"
+    store.finish(job.id, Status.SUCCEEDED)
+    assert store.get(job.id).progress == 1.0
+    store.finish(job.id, Status.FAILED)  # a finished job stays finished
+    assert store.get(job.id).status == "succeeded"

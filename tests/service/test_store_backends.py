@@ -8,7 +8,7 @@ import uuid
 
 import pytest
 
-from service.store import JobStore
+from service.store import JobError, JobStore, Status
 
 PG_ADMIN = os.environ.get("SPARIS_TEST_POSTGRES", "postgresql://postgres@127.0.0.1:5432/postgres")
 
@@ -37,36 +37,42 @@ def store(request, tmp_path):
 def test_lifecycle(store):
     assert store.migrate() == store.migrate()
     job = store.create({"profile": "smoke"}, owner="abc")
-    assert abs(job["created"] - time.time()) < 1.0  # times keep sub-second precision (not float4)
-    assert job["status"] == "uploading" and job["options"] == {"profile": "smoke"}
-    store.put_file(job["id"], "images/0.png", 10, "f" * 64)
-    store.put_file(job["id"], "images/0.png", 12, "e" * 64)  # replaced, not added
-    assert store.files(job["id"]) == [{"name": "images/0.png", "size": 12, "sha256": "e" * 64}]
-    assert store.upload_bytes(job["id"]) == 12
-    assert store.queue(job["id"], {"views": 4})
+    assert abs(job.created - time.time()) < 1.0  # times keep sub-second precision (not float4)
+    assert job.status == "uploading" and job.options == {"profile": "smoke"}
+    store.put_file(job.id, "images/0.png", 10, "f" * 64)
+    store.put_file(job.id, "images/0.png", 12, "e" * 64)  # replaced, not added
+    assert store.files(job.id) == [{"name": "images/0.png", "size": 12, "sha256": "e" * 64}]
+    assert store.upload_bytes(job.id) == 12
+    assert store.queue(job.id, {"views": 4})
     other = store.create({}, owner="xyz")
-    store.queue(other["id"], {"views": 1})
+    store.queue(other.id, {"views": 1})
     first = store.claim("w1")
-    assert first["id"] == job["id"] and first["attempts"] == 1 and first["worker"] == "w1"
-    assert store.claim("w2")["id"] == other["id"]
+    assert first.id == job.id and first.attempts == 1 and first.worker == "w1"
+    assert store.claim("w2").id == other.id
     assert store.claim("w3") is None
-    assert store.progress(job["id"], "training", 0.5)["cancel_requested"] == 0
-    store.stage_done(job["id"], "input", 1.234)
-    store.log(job["id"], "hello")
-    store.log(job["id"], "world")
-    lines = store.logs(job["id"])
+    assert store.progress(job.id, "training", 0.5) is False
+    store.stage_done(job.id, "input", 1.234)
+    store.log(job.id, "hello")
+    store.log(job.id, "world")
+    lines = store.logs(job.id)
     assert [x["line"] for x in lines] == ["hello", "world"]
-    assert store.logs(job["id"], since=lines[0]["id"]) == lines[1:]
-    assert store.request_cancel(job["id"]) == "running"
-    assert store.beat(job["id"])["cancel_requested"] == 1
-    assert store.beat(job["id"], "w1")["cancel_requested"] == 1
-    assert store.beat(job["id"], "w2") is None  # not w2's job: its process must stop
-    store.finish(job["id"], "canceled")
-    store.requeue(other["id"])
-    assert store.get(other["id"])["status"] == "queued"
+    assert store.logs(job.id, since=lines[0]["id"]) == lines[1:]
+    assert store.request_cancel(job.id) == "running"
+    assert store.beat(job.id) is True
+    assert store.beat(job.id, "w1") is True
+    assert store.beat(job.id, "w2") is None  # not w2's job: its process must stop
+    store.finish(job.id, Status.CANCELED)
+    store.requeue(other.id)
+    assert store.get(other.id).status == "queued"
     jobs, total = store.list_jobs(owner="abc")
-    assert total == 1 and jobs[0]["status"] == "canceled" and jobs[0]["timings"] == {"input": 1.23}
+    assert total == 1 and jobs[0].status == "canceled" and jobs[0].timings == {"input": 1.23}
     assert store.count("queued", "running") == 1
-    assert store.expired(finished_before=jobs[0]["finished"] + 1, uploading_before=0) == [job["id"]]
-    store.delete(job["id"])
-    assert store.get(job["id"]) is None and store.logs(job["id"]) == []
+    store.finish(other.id, Status.FAILED, JobError("bad_pose", "not a rotation", "poses", "cameras.json"))
+    failed = store.get(other.id)
+    assert failed.status is Status.FAILED and failed.terminal and not failed.cancel_requested
+    assert failed.error == JobError("bad_pose", "not a rotation", "poses", "cameras.json")
+    assert sorted(store.expired(finished_before=failed.finished + 1, uploading_before=0)) == sorted(
+        [job.id, other.id]
+    )
+    store.delete(job.id)
+    assert store.get(job.id) is None and store.logs(job.id) == []
