@@ -4,7 +4,7 @@ job runner (the job fails with that code); anything else is a bug and keeps its 
 
 Codes by family (docs/service.md lists them): datasets (:class:`sparis.data.errors.DatasetError`),
 bundles (``bundle_*``, ``stage_missing``), options (``unknown_option``, ``invalid_option``), models
-(``matcher_unavailable``).
+(``matcher_unavailable``), training (``training_diverged``).
 """
 
 from __future__ import annotations

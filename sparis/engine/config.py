@@ -29,6 +29,7 @@ class TrainConfig:
     coarse_to_fine: float = 0.0  #: fraction of the iterations over which grid levels switch on (0: all on)
     start_levels: int = 4  #: grid levels in use at the start (and in the warm start) with coarse_to_fine
     checkpoint_every: int = 250  #: write a checkpoint into the bundle every so many iterations
+    max_skipped_steps: int = 5  #: stop (training_diverged) after this many non-finite steps in a row
     seed: int = 0  #: seed of the ray sampling and initialisation
     device: str = "auto"  #: torch device; auto = cuda if available, else cpu
 

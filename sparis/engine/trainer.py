@@ -17,6 +17,7 @@ from sparis.engine.config import ReconstructionConfig
 from sparis.engine.optim import grid_adam
 from sparis.engine.rays import RaySampler
 from sparis.engine.warmstart import fit_targets, warm_start
+from sparis.errors import SparisError
 from sparis.models.batch import RayBatch
 from sparis.models.surface import SurfaceModel
 from sparis.priors.codec import PriorSet, read_priors
@@ -36,6 +37,14 @@ class Progress:
 
 class Cancelled(Exception):
     """Raised when the cancellation check says stop (the last checkpoint stays in the bundle)."""
+
+
+class TrainingDiverged(SparisError):
+    """The loss or its gradient stayed non-finite: training stops; the last checkpoint written (all
+    finite) stays in the bundle, so nothing corrupt is ever resumed or meshed."""
+
+    def __init__(self, message: str):
+        super().__init__("training_diverged", message, field="training")
 
 
 def resolve_device(name: str) -> torch.device:
@@ -88,6 +97,11 @@ class Trainer:
         self.base_lrs = [config.train.lr, config.train.lr_grid]
         self.iteration = 0
         self.history: list[dict[str, float]] = []
+        self.skipped = 0  #: steps whose loss or gradient was not finite (not applied)
+        self._bad_run = 0
+        # the per-step gradient check skips the large hash-grid tables: a NaN reaching them passes
+        # through the MLPs' (small) parameters first; the full check runs before every checkpoint
+        self._checked = [p for p in self.model.parameters() if p.numel() < 1 << 20]
 
     def _normal_maps(self, stored: PriorSet) -> dict[int, np.ndarray]:
         """Camera-frame normal maps: the input's, else the priors stage's estimates."""
@@ -129,8 +143,24 @@ class Trainer:
         batch = self.batch()
         terms = self.model.get_loss_dict(self.model.get_outputs(batch), batch)
         self.optim.zero_grad(set_to_none=True)
-        terms["total"].backward()
-        self.optim.step()
+        finite = bool(torch.isfinite(terms["total"]))
+        if finite:
+            terms["total"].backward()
+            finite = _finite(p.grad for p in self._checked)
+        if finite:
+            self.optim.step()
+            self._bad_run = 0
+        else:  # one bad batch is skipped; a run of them means the model itself went wrong
+            self.optim.zero_grad(set_to_none=True)
+            self.skipped += 1
+            self._bad_run += 1
+            if self._bad_run >= self.config.train.max_skipped_steps:
+                bad = sorted(k for k, v in terms.items() if not torch.isfinite(v.detach()))
+                raise TrainingDiverged(
+                    f"the loss or its gradient was not finite for {self._bad_run} steps in a row at "
+                    f"iteration {self.iteration} (non-finite terms: {', '.join(bad) or 'gradients only'});"
+                    " the last finite checkpoint is kept"
+                )
         self.iteration += 1
         values = {k: float(v.detach()) for k, v in terms.items()}
         values["beta"] = float(self.model.beta.detach())
@@ -161,6 +191,11 @@ class Trainer:
         torch.set_rng_state(state["torch_rng"])
 
     def save_checkpoint(self, record: TrainingRecord) -> None:
+        if not _finite(self.model.parameters()):
+            raise TrainingDiverged(
+                f"the model's parameters are not finite at iteration {self.iteration}; the last finite"
+                " checkpoint is kept"
+            )
         record.save(self.state(), self.iteration, self.history)
 
     def _warm_start(self, record: TrainingRecord) -> None:
@@ -232,8 +267,15 @@ class Trainer:
                             "render",
                         )
                     )
-            record.update(final_losses=last, seconds=round(time.perf_counter() - start, 2))
+            record.update(
+                final_losses=last, seconds=round(time.perf_counter() - start, 2), skipped_steps=self.skipped
+            )
         return last
+
+
+def _finite(tensors) -> bool:
+    checks = [torch.isfinite(t).all() for t in tensors if t is not None]
+    return bool(torch.stack(checks).all()) if checks else True
 
 
 def load_trained(bundle: Bundle, config: ReconstructionConfig) -> SurfaceModel:

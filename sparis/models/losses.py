@@ -48,12 +48,22 @@ def reprojection_loss(
     weight: torch.Tensor,
     l2: bool,
 ) -> torch.Tensor:
-    """Eq. 13: project rendered surface points ``(P, 3)`` into the other view, compare with ``(P, 2)``."""
-    uv, z = project(K, c2w, surface_world)
+    """Eq. 13: project rendered surface points ``(P, 3)`` into the other view, compare with ``(P, 2)``.
+    ``K`` ``(P, 3, 3)`` or ``(3, 3)``, ``c2w`` ``(P, 4, 4)`` or ``(4, 4)``, ``weight`` ``(P,)``.
+
+    NaN-safe in value and gradient: a point behind (or on) the other camera, or a non-finite one, is
+    swapped for a point in front of it before projecting, so no NaN enters the graph (masking after the
+    projection keeps the value finite but ``0 * NaN`` still poisons every gradient)."""
+    with torch.no_grad():
+        _, z = project(K, c2w, surface_world)
+        front = (z > 1e-4) & torch.isfinite(surface_world).all(-1)
+    ahead = (c2w[..., :3, 3] + c2w[..., :3, 2]).expand_as(surface_world)  # 1 m down the optical axis
+    uv, _ = project(K, c2w, torch.where(front[..., None], surface_world, ahead.detach()))
     diff = uv - target
     err = diff.norm(dim=-1) if l2 else diff.abs().sum(-1)
-    ok = (z > 0) & torch.isfinite(err)
-    return (weight * torch.where(ok, err, torch.zeros_like(err))).sum() / ok.sum().clamp(min=1)
+    ok = front & torch.isfinite(err)
+    err = torch.where(ok, err, torch.zeros_like(err))
+    return (weight * err).sum() / ok.sum().clamp(min=1)
 
 
 def normal_loss(pred: torch.Tensor, prior: torch.Tensor) -> torch.Tensor:

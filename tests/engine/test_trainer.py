@@ -10,9 +10,9 @@ from sparis.cli import main
 from sparis.data.bundle import Bundle
 from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
-from sparis.engine.checkpoint import stored_config, training_info
+from sparis.engine.checkpoint import TrainingRecord, stored_config, training_info
 from sparis.engine.config import ABLATIONS, PROFILES, from_dict, profile, to_dict
-from sparis.engine.trainer import Cancelled, Trainer
+from sparis.engine.trainer import Cancelled, Trainer, TrainingDiverged
 from sparis.models.batch import Group, Key, Outputs, RayBatch, RayGroup
 from sparis.models.losses import LossConfig, surface_points, surface_weights, total_loss
 from sparis.models.surface import active_levels
@@ -173,6 +173,32 @@ def test_killed_run_resumes_from_its_checkpoint_and_ends_the_same(tiny_bundle, t
     for k, v in resumed.model.state_dict().items():
         diff = (v - reference[k]).abs().max().item()
         assert diff < 1e-3 * max(1.0, reference[k].abs().max().item()), (k, diff)
+
+
+def test_a_non_finite_step_is_skipped_and_a_run_of_them_stops_with_the_last_good_checkpoint(tiny_bundle):
+    trainer = Trainer(tiny_bundle, smoke(30, every=5))
+    losses = trainer.model.get_loss_dict
+    poisoned = {"n": 0}
+
+    def nan_depth(out, batch):  # iterations 8..: the depth term is NaN (its gradient too)
+        terms = losses(out, batch)
+        if trainer.iteration >= 8:
+            poisoned["n"] += 1
+            terms["depth"] = terms["depth"] * float("nan")
+            terms["total"] = terms["total"] + terms["depth"]
+        return terms
+
+    trainer.model.get_loss_dict = nan_depth
+    with pytest.raises(TrainingDiverged, match="not finite for 5 steps in a row at iteration 12") as err:
+        trainer.run()
+    assert err.value.code == "training_diverged" and "depth" in err.value.message
+    assert poisoned["n"] == 5 and trainer.skipped == 5
+    # nothing non-finite was applied or stored: the parameters and the bundle's checkpoint are finite
+    assert all(torch.isfinite(p).all() for p in trainer.model.parameters())
+    assert tiny_bundle.group["training"].attrs["iteration"] == 10
+    resumed = Trainer(tiny_bundle, smoke(30, every=5))
+    resumed.load(TrainingRecord(tiny_bundle.group["training"]).checkpoint())
+    assert all(torch.isfinite(p).all() for p in resumed.model.parameters())
 
 
 def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):

@@ -1,0 +1,35 @@
+"""The loss terms against hand-worked values, and NaN-safety in value and gradient."""
+
+import torch
+
+from sparis.models.losses import reprojection_loss
+
+# a camera at the origin looking down +z (OpenCV axes), f = 100 px, principal point (50, 40)
+K = torch.tensor([[100.0, 0.0, 50.0], [0.0, 100.0, 40.0], [0.0, 0.0, 1.0]])
+C2W = torch.eye(4)
+
+
+def test_reprojection_loss_hand_worked():
+    # (0.1, 0, 2) projects to (55, 40); the target (52, 44) is 3 px right and 4 px up: L2 5, L1 7
+    points = torch.tensor([[0.1, 0.0, 2.0]])
+    target = torch.tensor([[52.0, 44.0]])
+    weight = torch.tensor([0.5])
+    assert torch.isclose(reprojection_loss(points, K, C2W, target, weight, l2=True), torch.tensor(2.5))
+    assert torch.isclose(reprojection_loss(points, K, C2W, target, weight, l2=False), torch.tensor(3.5))
+
+
+def test_reprojection_loss_is_nan_free_for_points_behind_or_on_the_camera():
+    # one point in front (error 5 px), one behind, one in the camera's plane, one NaN: only the first
+    # counts, and the gradient is finite everywhere (the bug: NaN pixels masked after projection still
+    # made every parameter NaN through 0 * NaN in the backward pass)
+    points = torch.tensor(
+        [[0.1, 0.0, 2.0], [0.1, 0.0, -2.0], [0.3, 0.2, 0.0], [float("nan"), 0.0, 1.0]], requires_grad=True
+    )
+    target = torch.tensor([[52.0, 44.0], [50.0, 40.0], [50.0, 40.0], [50.0, 40.0]])
+    loss = reprojection_loss(points, K, C2W.expand(4, 4, 4), target, torch.ones(4), l2=True)
+    assert torch.isclose(loss, torch.tensor(5.0))
+    loss.backward()
+    assert torch.isfinite(points.grad).all()
+    assert (points.grad[1:] == 0).all()  # the masked points get no gradient
+    # d|uv - t| / dx at the first point: f / z * (u - t_u) / err = 100 / 2 * 3 / 5 = 30
+    assert torch.isclose(points.grad[0, 0], torch.tensor(30.0))
