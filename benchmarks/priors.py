@@ -1,9 +1,15 @@
-"""Benchmark: matching and prior building on toy rooms (issue targets, 20 views at 624 x 468):
-every view gets a source and >= 500 prior pixels; relative depth error vs GT median <= 1%, p90 <= 3%;
-matching + priors under 60 s (median of the runs).
+"""Benchmark: matching and prior building.
 
-Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``.
-Prints one JSON document.
+- Default: the exact toy rooms (20 views at 624 x 468): every view gets a source and >= 500 prior
+  pixels; relative depth error vs GT median <= 1%, p90 <= 3%; matching + priors under 60 s (median).
+- ``--captured``: the scenes as users capture them (realistic toy rooms 7, 8, 9 and the TUM cabinet,
+  20 views each), through the job's own stages (input, sampling, matches, priors with the default
+  options); each view's priors against its true depth (the toys' exact depth, the cabinet's sensor):
+  median and p90 error (metres, relative), within 5 cm and within 5 %; targets of issue #22: median
+  under 2 cm, >= 85 % within 5 cm, >= 500 priors per view.
+
+Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
+or ``python -m benchmarks.priors --captured [--only cabinet]``. Prints one JSON document.
 """
 
 from __future__ import annotations
@@ -21,9 +27,86 @@ from sparis.priors.build import PriorConfig
 from sparis.priors.codec import match_info, prior_info
 from sparis.priors.matching import MatcherConfig
 
+CAPTURED = [("realistic", 7), ("realistic", 8), ("realistic", 9), ("cabinet", 0)]
+CAPTURED_TARGETS = {"median_m": 0.02, "within_5cm": 0.85, "min_prior_pixels": 500}
+
+
+def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
+    """One captured scene through the job's stages up to the priors; their accuracy per view."""
+    from benchmarks.scenes import cabinet_scene, toy_scene, true_depth
+    from sparis.data.bundle import Bundle
+    from sparis.metrics.depth import sample_accuracy
+    from sparis.pipeline.options import parse_options
+    from sparis.pipeline.run import configs
+    from sparis.pipeline.stages import NAMES, STAGES, StageContext
+    from sparis.priors.codec import read_priors
+
+    if kind == "cabinet":
+        scene = cabinet_scene(folder / "data", views=views)
+    else:
+        scene = toy_scene(folder / "data", seed, views, realistic=True)
+    sampling, priors, recon = configs(parse_options({"views": scene.views} if scene.views else {}))
+    bundle = Bundle.create(folder / "scene.zarr", stages=NAMES)
+    ctx = StageContext(bundle, scene.dataset, None, sampling, priors, recon)
+    seconds = {}
+    for stage in STAGES[: NAMES.index("priors") + 1]:
+        start = time.perf_counter()
+        stage.run(ctx)
+        seconds[stage.name] = round(time.perf_counter() - start, 2)
+    truth = true_depth(scene)
+    names = bundle.names
+    views_priors = read_priors(bundle).triangulated
+    per_view, pooled = sample_accuracy(
+        {v: (p.pixel, p.depth) for v, p in views_priors.items()},
+        {v: truth[names[v]] for v in views_priors if names[v] in truth},
+    )
+    counts = [len(p.depth) for p in views_priors.values()]
+    rows = [
+        {"view": v, "name": names[v], "source": p.source, "priors": len(p.depth), **per_view.get(v, {})}
+        for v, p in sorted(views_priors.items())
+    ]
+    return {
+        "scene": scene.name,
+        "seconds": seconds,
+        "min_prior_pixels": min(counts) if counts else 0,
+        "median_prior_pixels": float(statistics.median(counts)) if counts else 0.0,
+        "accuracy": pooled,
+        "targets_met": bool(
+            pooled["count"]
+            and pooled["median_m"] < CAPTURED_TARGETS["median_m"]
+            and pooled["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
+            and min(counts) >= CAPTURED_TARGETS["min_prior_pixels"]
+        ),
+        "views": rows,
+    }
+
+
+def captured(only: str | None, views: int) -> None:
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for kind, seed in CAPTURED:
+            if only and only not in (kind, f"{kind}-{seed}"):
+                continue
+            rows.append(captured_row(kind, seed, views, Path(tmp) / f"{kind}-{seed}"))
+    print(
+        json.dumps(
+            {
+                "benchmark": "priors --captured",
+                "config": {"views": views, "options": "defaults (xfeat, angular filter)"},
+                "targets": CAPTURED_TARGETS,
+                "scenes": rows,
+                "all_targets_met": all(r["targets_met"] for r in rows),
+                "machine": machine(),
+            },
+            indent=1,
+        )
+    )
+
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--captured", action="store_true", help="realistic toys and the cabinet")
+    parser.add_argument("--only", help="with --captured: realistic, realistic-8, cabinet, ...")
     parser.add_argument("--seeds", type=int, nargs="+", default=[7, 8, 9])
     parser.add_argument("--views", type=int, default=20)
     parser.add_argument("--runs", type=int, default=3)
@@ -31,6 +114,9 @@ def main() -> None:
     parser.add_argument("--xfeat-matcher", default="guided")
     parser.add_argument("--max-keypoints", type=int, default=4096)
     args = parser.parse_args()
+    if args.captured:
+        captured(args.only, args.views)
+        return
     config = PriorConfig(
         matcher=MatcherConfig(
             backend=args.matcher, xfeat_matcher=args.xfeat_matcher, max_keypoints=args.max_keypoints

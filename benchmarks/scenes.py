@@ -131,3 +131,20 @@ def cabinet_scene(folder: Path, views: int = 20) -> Scene:
         "the GT's fusion range (sensor readings 0.3-4 m)",
         views=views,
     )
+
+
+def true_depth(scene: Scene) -> dict[str, np.ndarray]:
+    """The true z-depth map (metres) of every frame of a scene, by frame name: the realistic toys' exact
+    depth (``eval/``, never an input), the cabinet's sensor depth, an exact toy's input depth."""
+    from sparis.data.evaluation import read_eval
+    from sparis.data.importers import load_dataset
+    from sparis.data.readers import read_depth
+
+    if (scene.dataset / "eval").is_dir():
+        ev = read_eval(scene.dataset / "eval")
+        maps = ev.depth_maps()
+        assert maps is not None
+        return {f.name: m for f, m in zip(ev.frames, maps, strict=True)}
+    root = CABINET if (scene.dataset / "transforms.json").exists() else scene.dataset
+    ds = load_dataset(root)
+    return {f.name: read_depth(root / str(f.depth), ds.depth_scale) for f in ds.frames if f.depth}

@@ -153,13 +153,18 @@ def _cmd_priors(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"summary": summary, "views": stats}))
         return 0
-    print(f"{'view':>5} {'source':>6} {'filter':>6} {'pixels':>7} {'angle':>7} {'err med':>8} {'err p90':>8}")
+    print(
+        f"{'view':>5} {'source':>6} {'filter':>6} {'pixels':>7} {'angle':>7} {'err med':>8} {'err p90':>8}"
+        f" {'<5cm':>6}"
+    )
     for row in stats:
-        med, p90 = row.get("gt_rel_error_median"), row.get("gt_rel_error_p90")
+        gt = row.get("gt", {})
+        med, p90, near = gt.get("median_rel"), gt.get("p90_rel"), gt.get("within_5cm")
         print(
             f"{row['view']:>5} {row['source']:>6} {'ok' if row['angular_filter_passed'] else 'fallbk':>6} "
             f"{row['prior_pixels']:>7} {row['median_angle_deg'] or 0:>6.1f}d "
             f"{'' if med is None else f'{100 * med:.2f}%':>8} {'' if p90 is None else f'{100 * p90:.2f}%':>8}"
+            f" {'' if near is None else f'{100 * near:.0f}%':>6}"
         )
     print(json.dumps(summary))
     return 0

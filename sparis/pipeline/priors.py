@@ -12,13 +12,13 @@ from typing import Any
 import numpy as np
 
 from sparis.data.bundle import Bundle
+from sparis.metrics.depth import sample_accuracy
 from sparis.priors.build import (
     PriorConfig,
     ViewPriors,
     build_view_priors,
     match_pairs,
     pixel_points_world,
-    prior_errors,
     select_pairs,
 )
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
@@ -59,8 +59,8 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     normal_source = "onnx" if estimated else ("input" if bundle.has_extra("normals") else "none")
     planes = bundle_plane_priors(bundle, priors, views, estimated, config.planes) if config.planes else {}
     seconds = time.perf_counter() - start
-    stats, errors = _view_stats(bundle, priors, planes)
-    summary = _prior_summary(stats, errors)
+    stats, pooled = _view_stats(bundle, priors, planes)
+    summary = _prior_summary(stats, pooled)
     summary["normal_source"] = normal_source
     summary["plane_prior_pixels"] = int(sum(len(p.depth) for p in planes.values()))
     prior_set = PriorSet({p.view: p for p in priors}, planes, estimated)
@@ -89,35 +89,37 @@ def bundle_plane_priors(
 
 def _view_stats(
     bundle: Bundle, priors: list[ViewPriors], planes: dict[int, PlanePriors]
-) -> tuple[list[dict[str, Any]], np.ndarray | None]:
-    """One row per view, and the pooled relative errors against GT depth (None without GT depth)."""
+) -> tuple[list[dict[str, Any]], dict[str, Any] | None]:
+    """One row per view, and the pooled accuracy against GT depth (None without GT depth)."""
     depth = bundle.extra("depth")
     stats: list[dict[str, Any]] = []
-    pooled: list[np.ndarray] = []
     for p in priors:
-        row: dict[str, Any] = {
-            "view": p.view,
-            "source": p.source,
-            "angular_filter_passed": p.passed,
-            "score": round(p.score, 6),
-            "prior_pixels": len(p.depth),
-            "plane_pixels": len(planes[p.view].depth) if p.view in planes else 0,
-            "median_angle_deg": round(float(np.median(p.angle_deg)), 3) if len(p.depth) else None,
-            "candidates": {
-                str(k): {"score": round(s, 6), "matches": h} for k, (s, h) in p.candidates.items()
-            },
-        }
-        if depth is not None and len(p.depth):
-            err = prior_errors(p, depth[p.view])
-            err = err[np.isfinite(err)]
-            pooled.append(err)
-            row["gt_rel_error_median"] = float(np.median(err)) if len(err) else None
-            row["gt_rel_error_p90"] = float(np.quantile(err, 0.9)) if len(err) else None
-        stats.append(row)
-    return stats, np.concatenate(pooled) if pooled else None
+        stats.append(
+            {
+                "view": p.view,
+                "source": p.source,
+                "angular_filter_passed": p.passed,
+                "score": round(p.score, 6),
+                "prior_pixels": len(p.depth),
+                "plane_pixels": len(planes[p.view].depth) if p.view in planes else 0,
+                "median_angle_deg": round(float(np.median(p.angle_deg)), 3) if len(p.depth) else None,
+                "candidates": {
+                    str(k): {"score": round(s, 6), "matches": h} for k, (s, h) in p.candidates.items()
+                },
+            }
+        )
+    if depth is None:
+        return stats, None
+    per_view, pooled = sample_accuracy(
+        {p.view: (p.pixel, p.depth) for p in priors if len(p.depth)}, {p.view: depth[p.view] for p in priors}
+    )
+    for row in stats:
+        if row["view"] in per_view:
+            row["gt"] = per_view[row["view"]]
+    return stats, pooled
 
 
-def _prior_summary(stats: list[dict[str, Any]], errors: np.ndarray | None) -> dict[str, Any]:
+def _prior_summary(stats: list[dict[str, Any]], pooled: dict[str, Any] | None) -> dict[str, Any]:
     pixels = [s["prior_pixels"] for s in stats]
     out: dict[str, Any] = {
         "views": len(stats),
@@ -125,12 +127,13 @@ def _prior_summary(stats: list[dict[str, Any]], errors: np.ndarray | None) -> di
         "median_prior_pixels": float(np.median(pixels)) if pixels else 0.0,
         "angular_filter_fallbacks": sum(1 for s in stats if not s["angular_filter_passed"]),
     }
-    if errors is not None and len(errors):
-        out["gt_rel_error_median"] = float(np.median(errors))
-        out["gt_rel_error_p90"] = float(np.quantile(errors, 0.9))
-        per_view = [s for s in stats if s.get("gt_rel_error_median") is not None]
-        out["gt_rel_error_median_worst_view"] = float(max(s["gt_rel_error_median"] for s in per_view))
-        out["gt_rel_error_p90_worst_view"] = float(max(s["gt_rel_error_p90"] for s in per_view))
+    if pooled is not None and pooled["count"]:
+        out["gt"] = pooled
+        out["gt_rel_error_median"] = pooled["median_rel"]
+        out["gt_rel_error_p90"] = pooled["p90_rel"]
+        per_view = [s["gt"] for s in stats if s.get("gt", {}).get("count")]
+        out["gt_rel_error_median_worst_view"] = max(g["median_rel"] for g in per_view)
+        out["gt_rel_error_p90_worst_view"] = max(g["p90_rel"] for g in per_view)
     return out
 
 

@@ -227,16 +227,6 @@ def _triangulate(
     )
 
 
-def prior_errors(priors: ViewPriors, gt_depth: np.ndarray) -> np.ndarray:
-    """Relative z-depth error of each prior against a GT depth map (nearest pixel); NaN where GT is 0."""
-    h, w = gt_depth.shape
-    cols = np.clip(np.round(priors.pixel[:, 0]).astype(int), 0, w - 1)
-    rows = np.clip(np.round(priors.pixel[:, 1]).astype(int), 0, h - 1)
-    gt = gt_depth[rows, cols].astype(np.float64)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(gt > 0, np.abs(priors.depth - gt) / gt, np.nan)
-
-
 def view_points_world(priors: ViewPriors, K: np.ndarray, c2w: np.ndarray) -> np.ndarray:
     """``(N, 3)`` world points of a view's priors (pixel lifted by its z-depth), metres."""
     return pixel_points_world(priors.view, priors.pixel, priors.depth, K, c2w)
