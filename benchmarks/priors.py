@@ -61,6 +61,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         {v: truth[names[v]] for v in views_priors if names[v] in truth},
     )
     counts = [len(p.depth) for p in views_priors.values()]
+    pose_error = _pose_error(bundle, scene)
     rows = [
         {"view": v, "name": names[v], "source": p.source, "priors": len(p.depth), **per_view.get(v, {})}
         for v, p in sorted(views_priors.items())
@@ -71,6 +72,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "min_prior_pixels": min(counts) if counts else 0,
         "median_prior_pixels": float(statistics.median(counts)) if counts else 0.0,
         "accuracy": pooled,
+        "poses": {**bundle.pose_info(), **pose_error},
         "targets_met": bool(
             pooled["count"]
             and pooled["median_m"] < CAPTURED_TARGETS["median_m"]
@@ -79,6 +81,26 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         ),
         "views": rows,
     }
+
+
+def _pose_error(bundle, scene) -> dict:
+    """Median rotation (degrees) and position (cm) error of the selected views' poses against the true
+    ones, as given and as the poses stage left them."""
+    import numpy as np
+
+    where = {n: i for i, n in enumerate(scene.names)}
+    views = bundle.sampling().selected.tolist()
+    true = scene.c2w[[where[bundle.names[v]] for v in views]]
+
+    def errors(c2w):
+        rel = np.einsum("vji,vjk->vik", c2w[views, :3, :3], true[:, :3, :3])
+        cos = np.clip((np.trace(rel, axis1=1, axis2=2) - 1) / 2, -1, 1)
+        rot = np.degrees(np.arccos(cos))
+        pos = np.linalg.norm(c2w[views, :3, 3] - true[:, :3, 3], axis=1) * 100
+        return round(float(np.median(rot)), 3), round(float(np.median(pos)), 2)
+
+    (r0, p0), (r1, p1) = errors(bundle.input_c2w), errors(bundle.c2w)
+    return {"rot_err_deg_input": r0, "rot_err_deg_used": r1, "pos_err_cm_input": p0, "pos_err_cm_used": p1}
 
 
 def captured(only: str | None, views: int) -> None:

@@ -27,6 +27,7 @@ OWNERS = {
     "input": "sparis/data/bundle.py",
     "sampling": "sparis/data/bundle.py",
     "matches": "sparis/priors/codec.py",
+    "poses": "sparis/data/bundle.py",
     "priors": "sparis/priors/codec.py",
     "training": "sparis/engine/checkpoint.py",
     "mesh": "sparis/mesh/codec.py",

@@ -14,7 +14,16 @@ def test_reconstruct_benchmark_tiny_mode(capsys):
     (row,) = doc["scenes"]
     assert "error" not in row, row
     assert 0 <= row["fscore"] <= 1 and row["peak_rss_mb"] > 0
-    assert set(row["seconds"]) == {"input", "sampling", "matches", "priors", "training", "mesh", "metrics"}
+    assert set(row["seconds"]) == {
+        "input",
+        "sampling",
+        "matches",
+        "poses",
+        "priors",
+        "training",
+        "mesh",
+        "metrics",
+    }
     assert "fscore" in row["baseline_tsdf"] and doc["medians"]["fscore"] == row["fscore"]
     # COLMAP runs (or says why not); 32 x 32 images give SIFT too little to triangulate, so F is 0
     assert "fscore" in row["baseline_colmap"] or "bench" in row["baseline_colmap"]["error"]

@@ -7,7 +7,9 @@ Schema (``docs/bundle.md`` describes every field)::
       input/               stage "input": rgb (V, H, W, 3) u8, K (V, 3, 3), c2w (V, 4, 4), optional depth,
                            normals, mask, gt_vertices, gt_faces; attrs: names, width, height, ...
       sampling/            stage "sampling": selected (K,), scores (K,), partner (K,), overlap (V, V)
-      matches/, priors/, training/, mesh/, metrics/   later stages (each read and written by one codec)
+      matches/             stage "matches" (sparis.priors.codec)
+      poses/               stage "poses": c2w (V, 4, 4) the poses later stages use; attrs: refinement
+      priors/, training/, mesh/, metrics/   later stages (each read and written by one codec)
 
 A stage writes only its own group and marks itself complete last (``with bundle.stage(name) as group``):
 a crash mid-stage leaves earlier stages intact, and re-running the stage starts its group afresh. The
@@ -36,7 +38,9 @@ from sparis.errors import SparisError
 from sparis.geometry import conventions
 
 #: 2: the stage order is stored in the bundle; plane priors and the training's config are stored.
-SCHEMA_VERSION = 2
+#: 3: a ``poses`` stage (poses refined from the matches) between ``matches`` and ``priors``.
+SCHEMA_VERSION = 3
+POSES = "poses"
 CONVENTIONS = {
     "units": conventions.UNITS,
     "camera_axes": conventions.CAMERA_AXES,
@@ -250,7 +254,15 @@ class Bundle:
 
     @property
     def c2w(self) -> np.ndarray:
-        """``(V, 4, 4)`` camera-to-world poses in the input world frame (OpenCV axes, metres)."""
+        """``(V, 4, 4)`` camera-to-world poses the method uses (input world frame, OpenCV axes, metres):
+        the ``poses`` stage's refined ones once it has run, the input's before."""
+        if self.is_complete(POSES):
+            return np.asarray(_array(self.group[POSES], "c2w")[:])  # type: ignore[arg-type]
+        return self.input_c2w
+
+    @property
+    def input_c2w(self) -> np.ndarray:
+        """``(V, 4, 4)`` the poses as the dataset gave them."""
         return np.asarray(_array(self.require("input"), "c2w")[:])
 
     def has_extra(self, name: str) -> bool:
@@ -315,6 +327,16 @@ class Bundle:
                 "scale": float(1.0 / world_from_normalised[0, 0]),
                 "from": "camera centres of the selected views (MonoSDF)",
             }
+
+    def write_poses(self, c2w: np.ndarray, info: dict[str, Any]) -> None:
+        """Stage ``poses``: the camera poses every later stage uses (:attr:`c2w`), and how they were
+        found (``info``: the refinement's statistics, or that the input's were kept)."""
+        with self.stage(POSES) as g:
+            write_array(g, "c2w", np.asarray(c2w, np.float64))
+            g.attrs.update(info)
+
+    def pose_info(self) -> dict[str, Any]:
+        return dict(self.require(POSES).attrs)
 
     # --- export ------------------------------------------------------------------------------------
 

@@ -10,22 +10,27 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 
 from sparis.data.bundle import Bundle
+from sparis.geometry.pose_refine import refine_poses
 from sparis.metrics.depth import sample_accuracy
 from sparis.priors.build import (
     PriorConfig,
     ViewPriors,
     build_view_priors,
+    match_gate_px,
     match_pairs,
     pixel_points_world,
     select_pairs,
+    verify_matches,
 )
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
 from sparis.priors.matching import make_matcher
 from sparis.priors.normals import OnnxNormalEstimator
 from sparis.priors.planes import PlaneConfig, PlanePriors, view_plane_priors
+from sparis.priors.tracks import star_tracks
 
 
 def run_matches(
@@ -36,11 +41,33 @@ def run_matches(
     pairs = select_pairs(sampling.selected.tolist(), sampling.overlap, config)
     matcher = make_matcher(config.matcher)
     start = time.perf_counter()
-    result = match_pairs(bundle.image, pairs, bundle.K, bundle.c2w, matcher, config, progress)
+    gate = match_gate_px(config, bundle.image_size[0])
+    result = match_pairs(bundle.image, pairs, bundle.K, bundle.c2w, matcher, config, progress, gate)
     seconds = round(time.perf_counter() - start, 3)
-    write_matches(
-        bundle, result, {"backend": config.matcher.backend, "config": asdict(config), "seconds": seconds}
+    info = {"backend": config.matcher.backend, "config": asdict(config), "seconds": seconds, "gate_px": gate}
+    write_matches(bundle, result, info)
+
+
+def run_poses(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
+    """Stage ``poses``: the selected views' poses refined from their matches (``config.poses``; None:
+    the input's kept), stored for every later stage (:attr:`Bundle.c2w`)."""
+    c2w = bundle.input_c2w
+    if config.poses is None:
+        bundle.write_poses(c2w, {"refined": False})
+        return {"refined": False}
+    start = time.perf_counter()
+    views = bundle.sampling().selected.tolist()
+    K = bundle.K
+    pc = config.poses
+    tracks = star_tracks(
+        read_matches(bundle), views, K, c2w, pc.max_tracks, config.min_angle_deg, pc.min_views
     )
+    refined, info = refine_poses(torch.as_tensor(K[views]), torch.as_tensor(c2w[views]), tracks, config.poses)
+    out = c2w.copy()
+    out[views] = refined.numpy()
+    info = {"refined": True, **info, "seconds": round(time.perf_counter() - start, 3)}
+    bundle.write_poses(out, info)
+    return info
 
 
 def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = None) -> dict[str, Any]:
@@ -49,9 +76,9 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     normal map exists (input or estimated) and ``config.planes`` asks for them."""
     views = bundle.sampling().selected.tolist()
     start = time.perf_counter()
-    priors = build_view_priors(
-        views, read_matches(bundle), bundle.K, bundle.c2w, bundle.world_from_normalised, config
-    )
+    K, c2w = bundle.K, bundle.c2w
+    matches = verify_matches(read_matches(bundle), K, c2w, config)
+    priors = build_view_priors(views, matches, K, c2w, bundle.world_from_normalised, config)
     estimated: dict[int, np.ndarray] = {}
     if normal_model is not None:
         estimator = OnnxNormalEstimator(normal_model)

@@ -64,6 +64,12 @@ def _matches(ctx: StageContext) -> None:
     run_matches(ctx.bundle, ctx.priors, pair_progress(ctx.progress))
 
 
+def _poses(ctx: StageContext) -> dict:
+    from sparis.pipeline.priors import run_poses
+
+    return run_poses(ctx.bundle, ctx.priors)
+
+
 def _priors(ctx: StageContext) -> dict:
     from sparis.pipeline.priors import run_priors
 
@@ -94,19 +100,28 @@ STAGES: tuple[Stage, ...] = (
     Stage("input", 0.02, (), "images, cameras, extras, GT mesh (sparis.data.bundle)", _input),
     Stage("sampling", 0.01, ("input",), "selected views, normalisation (sparis.data.bundle)", _sampling),
     Stage("matches", 0.06, ("input", "sampling"), "matches of view pairs (sparis.priors.codec)", _matches),
-    Stage("priors", 0.02, ("input", "sampling", "matches"), "the prior set (sparis.priors.codec)", _priors),
+    Stage("poses", 0.01, ("input", "sampling", "matches"), "the poses in use (sparis.data.bundle)", _poses),
+    Stage(
+        "priors",
+        0.02,
+        ("input", "sampling", "matches", "poses"),
+        "the prior set (sparis.priors.codec)",
+        _priors,
+    ),
     Stage(
         "training",
-        0.80,
-        ("input", "sampling", "priors"),
+        0.79,
+        ("input", "sampling", "poses", "priors"),
         "checkpoint and its config (sparis.engine.checkpoint)",
         _training,
     ),
-    Stage("mesh", 0.06, ("input", "sampling", "priors", "training"), "mesh (sparis.mesh.codec)", _mesh),
+    Stage(
+        "mesh", 0.06, ("input", "sampling", "poses", "priors", "training"), "mesh (sparis.mesh.codec)", _mesh
+    ),
     Stage(
         "metrics",
         0.03,
-        ("input", "sampling", "priors", "training", "mesh"),
+        ("input", "sampling", "poses", "priors", "training", "mesh"),
         "values (sparis.metrics.codec)",
         _metrics,
     ),

@@ -13,6 +13,7 @@ import torch
 
 from sparis.geometry.camera import backproject, camera_rays, project
 from sparis.geometry.epipolar import fundamental_from_poses, symmetric_epipolar_distance
+from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.geometry.transforms import transform_points
 from sparis.geometry.triangulation import triangulate_midpoint
 from sparis.priors.angular import angular_score, choose_source
@@ -38,6 +39,8 @@ class PriorConfig:
     min_angle_deg: float = 1.0  #: reject triangulations with rays closer to parallel than this
     max_reprojection_px: float = 1.5  #: reject triangulated points that reproject farther than this
     scene_bound: float = 2.0  #: reject points outside this half-size cube of the normalised frame
+    #: refine the poses from the matches before triangulating (None: use the input poses as given)
+    poses: PoseRefineConfig | None = field(default_factory=PoseRefineConfig)
     #: plane priors where normal maps exist (None: none built); used when the loss weights them
     planes: PlaneConfig | None = field(default_factory=PlaneConfig)
 
@@ -100,6 +103,15 @@ def _t(x: np.ndarray) -> torch.Tensor:
     return torch.as_tensor(np.asarray(x, dtype=np.float64))
 
 
+def match_gate_px(config: PriorConfig, width: int) -> float:
+    """How far off the given poses' epipolar lines the matches stage searches and keeps matches: the
+    strict filter when the poses are taken as given, wider when they are refined from the matches
+    (true matches lie several pixels off the lines of SLAM poses)."""
+    if config.poses is None:
+        return config.max_epipolar_px
+    return max(config.max_epipolar_px, config.poses.gate * width)
+
+
 def match_pairs(
     images: Callable[[int], np.ndarray],
     pairs: Sequence[tuple[int, int]],
@@ -108,8 +120,11 @@ def match_pairs(
     matcher: Matcher,
     config: PriorConfig,
     progress: Callable[[int, int], None] | None = None,
+    gate_px: float | None = None,
 ) -> list[PairMatches]:
-    """Match each pair, drop matches off their epipolar lines, and weight the rest."""
+    """Match each pair (guided within ``gate_px`` of the epipolar lines), drop matches farther off their
+    lines than ``gate_px`` (default: ``config.max_epipolar_px``), and weight the rest."""
+    gate = config.max_epipolar_px if gate_px is None else gate_px
     needed = sorted({v for p in pairs for v in p})
     feats, grey = {}, {}
     for v in needed:
@@ -120,17 +135,13 @@ def match_pairs(
     out = []
     for n, (a, b) in enumerate(pairs):
         F = fundamental_from_poses(_t(K[a]), _t(c2w[a]), _t(K[b]), _t(c2w[b]))
-        m = matcher.match(feats[a], feats[b], F.numpy())
+        m = matcher.match(feats[a], feats[b], F.numpy(), gate)
         if config.matcher.refine:
             m = refine_subpixel(
                 grey[a], grey[b], m, config.matcher.refine_window, config.matcher.refine_max_shift
             )
         xa, xb = _t(m.xy_a), _t(m.xy_b)
-        keep = (
-            (symmetric_epipolar_distance(F, xa, xb) <= config.max_epipolar_px).numpy()
-            if len(xa)
-            else np.zeros(0, bool)
-        )
+        keep = (symmetric_epipolar_distance(F, xa, xb) <= gate).numpy() if len(xa) else np.zeros(0, bool)
         w = epipolar_weight(F, xa[keep], xb[keep], config.epipolar_variant, config.gamma).numpy()
         out.append(
             PairMatches(
@@ -145,6 +156,27 @@ def match_pairs(
         )
         if progress:
             progress(n + 1, len(pairs))
+    return out
+
+
+def verify_matches(
+    matches: Sequence[PairMatches], K: np.ndarray, c2w: np.ndarray, config: PriorConfig
+) -> list[PairMatches]:
+    """The matches within ``config.max_epipolar_px`` of their epipolar lines under poses ``c2w`` (the
+    refined ones), weighted under them."""
+    out = []
+    for pm in matches:
+        a, b = pm.a, pm.b
+        F = fundamental_from_poses(_t(K[a]), _t(c2w[a]), _t(K[b]), _t(c2w[b]))
+        xa, xb = _t(pm.xy_a), _t(pm.xy_b)
+        if not len(xa):
+            out.append(pm)
+            continue
+        keep = (symmetric_epipolar_distance(F, xa, xb) <= config.max_epipolar_px).numpy()
+        w = epipolar_weight(F, xa[keep], xb[keep], config.epipolar_variant, config.gamma).numpy()
+        out.append(
+            PairMatches(a, b, pm.xy_a[keep], pm.xy_b[keep], pm.certainty[keep], w.astype(np.float32), pm.raw)
+        )
     return out
 
 

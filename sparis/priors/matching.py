@@ -66,11 +66,14 @@ class Matches(NamedTuple):
 
 class Matcher(Protocol):
     """Features are computed once per image, then matched per pair. ``F`` (``(3, 3)``, with
-    ``x_b^T F x_a = 0``) comes from the known poses; matchers that can use it restrict their search."""
+    ``x_b^T F x_a = 0``) comes from the known poses; matchers that can use it restrict their search to
+    ``band_px`` of the epipolar lines (None: their own setting)."""
 
     def features(self, image: np.ndarray) -> Any: ...
 
-    def match(self, feats_a: Any, feats_b: Any, F: np.ndarray | None = None) -> Matches: ...
+    def match(
+        self, feats_a: Any, feats_b: Any, F: np.ndarray | None = None, band_px: float | None = None
+    ) -> Matches: ...
 
 
 def guided_mutual_nn(
@@ -150,7 +153,7 @@ class SiftMatcher:
         xy = np.array([k.pt for k in kps], dtype=np.float32).reshape(-1, 2)
         return xy, (desc if desc is not None else np.zeros((0, 128), np.float32))
 
-    def match(self, feats_a, feats_b, F: np.ndarray | None = None) -> Matches:
+    def match(self, feats_a, feats_b, F: np.ndarray | None = None, band_px: float | None = None) -> Matches:
         (xy_a, da), (xy_b, db) = feats_a, feats_b
         if len(da) < 2 or len(db) < 2:
             return Matches.empty()
@@ -219,7 +222,7 @@ class XFeatMatcher:
         out["image_size"] = (w, h)
         return out
 
-    def match(self, feats_a, feats_b, F: np.ndarray | None = None) -> Matches:
+    def match(self, feats_a, feats_b, F: np.ndarray | None = None, band_px: float | None = None) -> Matches:
         if self.config.xfeat_matcher == "star":
             return self._match_dense(feats_a, feats_b)
         if len(feats_a["keypoints"]) < 2 or len(feats_b["keypoints"]) < 2:
@@ -231,7 +234,7 @@ class XFeatMatcher:
                 feats_b["keypoints"],
                 feats_b["descriptors"],
                 F,
-                self.config.guided_px,
+                self.config.guided_px if band_px is None else max(band_px, self.config.guided_px),
                 self.config.guided_min_cosine,
             )
             return Matches(
@@ -306,7 +309,9 @@ class OnnxDenseMatcher:
     def features(self, image: np.ndarray) -> np.ndarray:
         return image
 
-    def match(self, img_a: np.ndarray, img_b: np.ndarray, F: np.ndarray | None = None) -> Matches:
+    def match(
+        self, img_a: np.ndarray, img_b: np.ndarray, F: np.ndarray | None = None, band_px: float | None = None
+    ) -> Matches:
         h, w = img_a.shape[:2]
         hb, wb = img_b.shape[:2]
         size = self.size or (w, h)

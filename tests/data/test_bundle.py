@@ -41,6 +41,20 @@ def test_reader_api(tiny_bundle, tiny_scene, tiny_dataset):
     assert b.group["input"]["rgb"].chunks == (1, 32, 32, 3)
 
 
+def test_the_poses_stage_replaces_the_poses_every_later_stage_reads(tiny_dataset, tmp_path):
+    bundle = Bundle.create(tmp_path / "p.zarr", stages=NAMES)
+    run_input(bundle, load_dataset(tiny_dataset.root))
+    given = bundle.c2w
+    moved = given.copy()
+    moved[:, 0, 3] += 0.01
+    bundle.write_poses(moved, {"refined": True, "cameras": 4})
+    again = Bundle.open(bundle.url, mode="a")
+    assert np.array_equal(again.c2w, moved) and np.array_equal(again.input_c2w, given)
+    assert again.pose_info() == {"refined": True, "cameras": 4}
+    again.reset("poses")  # forgotten (a restart from it): the input's again
+    assert np.array_equal(Bundle.open(bundle.url).c2w, given)
+
+
 def test_stage_interrupted_then_resumed(tiny_dataset, tmp_path):
     bundle = Bundle.create(tmp_path / "s.zarr", stages=NAMES)
     run_input(bundle, load_dataset(tiny_dataset.root))

@@ -49,7 +49,16 @@ def test_submit_runs_to_success_with_results(client, tiny_files):
         time.sleep(0.02)
     assert job["status"] == "succeeded", job
     assert seen == sorted(seen) and job["progress"] == 1.0
-    assert set(job["timings"]) == {"input", "sampling", "matches", "priors", "training", "mesh", "metrics"}
+    assert set(job["timings"]) == {
+        "input",
+        "sampling",
+        "matches",
+        "poses",
+        "priors",
+        "training",
+        "mesh",
+        "metrics",
+    }
     jid = job["id"]
     ply = client.get(f"/v1/jobs/{jid}/mesh")
     assert ply.status_code == 200 and ply.content.startswith(b"ply")
@@ -273,7 +282,7 @@ def test_failure_carries_its_code_and_restart_from_stage(make_client, tiny_files
     job = wait_for(client, jid)
     assert job["status"] == "failed" and job["error"]["code"] == "fake_failure"
     problem(client.get(f"/v1/jobs/{jid}/mesh"), 409, "not_ready")
-    assert set(job["timings"]) == {"input", "sampling", "matches", "priors", "training"}
+    assert set(job["timings"]) == {"input", "sampling", "matches", "poses", "priors", "training"}
     problem(client.post(f"/v1/jobs/{jid}/restart", json={"from_stage": "nope"}), 422, "invalid_stage")
     problem(client.post(f"/v1/jobs/{jid}/restart", json={"from": "x"}), 422, "invalid_request")
     client.__exit__(None, None, None)

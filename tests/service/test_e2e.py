@@ -94,7 +94,7 @@ def test_real_pipeline_through_the_client(server_factory, tiny_dataset, tiny_sce
         for event, data in job.events():
             if event == "job" and data["stage"] and data["stage"] not in stages:
                 stages.append(data["stage"])
-        order = ["input", "sampling", "matches", "priors", "training", "mesh", "metrics"]
+        order = ["input", "sampling", "matches", "poses", "priors", "training", "mesh", "metrics"]
         assert "training" in stages and stages[-1] == "metrics"  # events sample every 0.5 s
         assert stages == sorted(stages, key=order.index)
         job.wait()
