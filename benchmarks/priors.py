@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 from benchmarks.common import machine, toy_bundle
-from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.priors import run_matches, run_poses, run_priors
 from sparis.priors.build import PriorConfig
 from sparis.priors.codec import match_info, prior_info
 from sparis.priors.matching import MatcherConfig
@@ -152,6 +152,7 @@ def main() -> None:
             for _ in range(args.runs):
                 start = time.perf_counter()
                 run_matches(bundle, config)
+                run_poses(bundle, config)
                 summary = run_priors(bundle, config)
                 times.append(time.perf_counter() - start)
             stats = prior_info(bundle)["view_stats"]

@@ -21,7 +21,7 @@ from benchmarks.common import machine, toy_bundle
 from sparis.engine.config import profile
 from sparis.engine.trainer import Trainer
 from sparis.fields.sdf import SDFField
-from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.priors import run_matches, run_poses, run_priors
 from sparis.priors.build import PriorConfig
 
 
@@ -63,6 +63,7 @@ def main(argv: list[str] | None = None) -> int:
         with tempfile.TemporaryDirectory() as tmp:
             bundle = toy_bundle(Path(tmp), args.seed, args.views)
             run_matches(bundle, PriorConfig())
+            run_poses(bundle, PriorConfig())
             run_priors(bundle, PriorConfig())
             trainer = Trainer(bundle, config)
             for _ in range(3):

@@ -126,7 +126,8 @@ def _cmd_info(args: argparse.Namespace) -> int:
 
 def _cmd_priors(args: argparse.Namespace) -> int:
     from sparis.data.bundle import Bundle
-    from sparis.pipeline.priors import export_prior_points, run_matches, run_priors
+    from sparis.geometry.pose_refine import PoseRefineConfig
+    from sparis.pipeline.priors import export_prior_points, run_matches, run_poses, run_priors
     from sparis.priors.build import PriorConfig
     from sparis.priors.codec import prior_info
     from sparis.priors.matching import MatcherConfig
@@ -143,9 +144,11 @@ def _cmd_priors(args: argparse.Namespace) -> int:
         matcher=matcher,
         epipolar_variant=args.epipolar_weight,
         use_angular_filter=not args.no_angular_filter,
+        poses=None if args.no_refine_poses else PoseRefineConfig(),
     )
     bundle = Bundle.open(args.bundle, mode="a")
     run_matches(bundle, config, progress=_progress("matching") if args.progress else None)
+    run_poses(bundle, config)
     summary = run_priors(bundle, config, Path(args.normal_model) if args.normal_model else None)
     if args.export_points:
         export_prior_points(bundle, Path(args.export_points))
@@ -264,6 +267,7 @@ def _cmd_reconstruct(args: argparse.Namespace) -> int:
         iterations=args.iterations,
         ablation=args.ablation,
         angular_filter=not args.no_angular_filter,
+        refine_poses=not args.no_refine_poses,
         device=args.device,
     )
 
@@ -429,6 +433,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="epipolar weight variant (docs/priors.md)",
     )
     priors.add_argument("--no-angular-filter", action="store_true", help="source = most matches (ablation)")
+    priors.add_argument("--no-refine-poses", action="store_true", help="use the given poses as they are")
     priors.add_argument("--export-points", default=None, help="write the prior points as PLY (world, metres)")
     priors.add_argument("--device", default="cpu", help="torch device for learned matchers")
     priors.add_argument("--json", action="store_true", help="print JSON instead of a table")
@@ -493,6 +498,7 @@ def build_parser() -> argparse.ArgumentParser:
         "no_plane_priors, no_surface_sdf",
     )
     rec.add_argument("--no-angular-filter", action="store_true", help="ablation: source = most matches")
+    rec.add_argument("--no-refine-poses", action="store_true", help="use the given poses as they are")
     rec.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
     rec.set_defaults(run=_cmd_reconstruct)
 

@@ -49,6 +49,7 @@ class JobOptions:
     iterations: int | None = _opt(None, "override the profile's training iterations", minimum=1)
     ablation: str | None = _opt(None, "a loss ablation of the paper's Table 3", ABLATION_NAMES)
     angular_filter: bool = _opt(True, "false: choose source views by most matches (ablation)")
+    refine_poses: bool = _opt(True, "false: use the given poses as they are (no bundle adjustment)")
     device: str = _opt("auto", "torch device: auto (cuda if available), cpu, cuda, cuda:N")
 
 

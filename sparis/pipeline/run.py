@@ -13,6 +13,7 @@ from sparis.data.bundle import Bundle
 from sparis.data.sampling import SamplingConfig
 from sparis.engine.config import ReconstructionConfig, profile
 from sparis.engine.trainer import Cancelled, Progress
+from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.mesh.codec import export_mesh, read_mesh
 from sparis.metrics.codec import read_metrics
 from sparis.pipeline.options import JobOptions
@@ -30,6 +31,7 @@ def configs(options: JobOptions) -> tuple[SamplingConfig, PriorConfig, Reconstru
             device="cpu" if options.device == "auto" else options.device,
         ),
         use_angular_filter=options.angular_filter,
+        poses=PoseRefineConfig() if options.refine_poses else None,
     )
     recon = profile(options.profile, options.ablation)
     train = dataclasses.replace(

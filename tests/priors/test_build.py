@@ -13,7 +13,7 @@ from sparis.data.toy.export import write_toy_dataset
 from sparis.data.toy.scene import make_room
 from sparis.geometry.camera import backproject
 from sparis.pipeline.ingest import run_input
-from sparis.pipeline.priors import run_matches, run_priors
+from sparis.pipeline.priors import run_matches, run_poses, run_priors
 from sparis.pipeline.stages import NAMES
 from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig, build_view_priors, select_pairs
@@ -24,6 +24,7 @@ from sparis.priors.codec import prior_info, read_matches, read_priors
 def priors_summary(room_bundle):
     config = PriorConfig()
     run_matches(room_bundle, config)
+    run_poses(room_bundle, config)  # exact poses: the refinement must not spoil them
     return run_priors(room_bundle, config)
 
 

@@ -120,7 +120,7 @@ def test_store_progress_never_goes_down_and_a_job_is_claimed_once(tmp_path):
     high = store.get(job.id).progress
     store.progress(job.id, "matches", 0.1)  # a resumed run reports an earlier stage
     assert store.get(job.id).progress == high
-    assert high == pytest.approx(0.11 + 0.8 * 0.5)
+    assert high == pytest.approx(0.12 + 0.79 * 0.5)  # the stages before training weigh 0.12
     store.finish(job.id, Status.SUCCEEDED)
     assert store.get(job.id).progress == 1.0
     store.finish(job.id, Status.FAILED)  # a finished job stays finished
