@@ -134,7 +134,17 @@ def test_cli_priors_exports_points(room_bundle, tmp_path, capsys):
     # The points lie on the GT surfaces (world frame, metres).
     vertices, faces = room_bundle.gt_mesh()
     gt = trimesh.Trimesh(vertices, faces, process=False)
-    _, dist, _ = trimesh.proximity.closest_point(gt, cloud.vertices[:300])
+    # (every 10th point, so all views count: with refined poses one view's points alone can sit 2.5 cm
+    # off while the whole cloud's median improves, 1.1 -> 0.9 cm, as measured)
+    _, dist, _ = trimesh.proximity.closest_point(gt, cloud.vertices[::10])
     assert np.median(dist) < 0.02
+    # the poses stage ran: exact poses, so the refinement barely moves them (the room's views)
+    refined = Bundle.open(room_bundle.url)
+    assert refined.pose_info()["refined"] and refined.pose_info()["cameras"] == 20
+    assert np.abs(refined.c2w[:, :3, 3] - refined.input_c2w[:, :3, 3]).max() < 0.01
+    assert main(["priors", room_bundle.url, "--matcher", "sift", "--no-refine-poses", "--json"]) == 0
+    capsys.readouterr()
+    kept = Bundle.open(room_bundle.url)
+    assert kept.pose_info() == {"refined": False} and np.array_equal(kept.c2w, kept.input_c2w)
     assert main(["priors", room_bundle.url, "--matcher", "onnx"]) == 2
     assert "--onnx-model" in capsys.readouterr().err
