@@ -49,9 +49,7 @@ def star_tracks(
         inverse = inverse.reshape(-1)
         depth = _pair_depths(a, xy, other, obs, K, c2w, min_angle_deg)
         ok = np.isfinite(depth) & (depth > 0)
-        med = np.full(len(keys), np.nan)
-        for k in np.unique(inverse[ok]):  # median over the track's pairs
-            med[k] = np.median(depth[ok & (inverse == k)])
+        med = _group_median(inverse[ok], depth[ok], len(keys))  # over the track's pairs
         keep = np.isfinite(med)
         renum = np.cumsum(keep) - 1
         rows = keep[inverse]
@@ -82,6 +80,20 @@ def star_tracks(
         view=torch.as_tensor(cat["view"][rows]),
         observed=torch.as_tensor(cat["obs"][rows]),
     )
+
+
+def _group_median(groups: np.ndarray, values: np.ndarray, n: int) -> np.ndarray:
+    """``(n,)`` the median of ``values`` in each group (NaN for an empty one), without a Python loop."""
+    order = np.lexsort((values, groups))
+    g, v = groups[order], values[order]
+    counts = np.bincount(g, minlength=n)
+    start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    out = np.full(n, np.nan)
+    has = counts > 0
+    lo = start[has] + (counts[has] - 1) // 2
+    hi = start[has] + counts[has] // 2
+    out[has] = 0.5 * (v[lo] + v[hi])
+    return out
 
 
 def _pair_depths(a, xy, other, obs, K, c2w, min_angle_deg) -> np.ndarray:

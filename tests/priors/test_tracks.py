@@ -49,3 +49,10 @@ def test_views_outside_the_selection_and_empty_input_give_no_tracks():
     matches = [_pm(0, 1, [[50, 50]], [[25, 50]])]
     assert len(star_tracks(matches, [0], np.stack([K] * 2), c2w, 10).centre) == 0
     assert len(star_tracks([], [0, 1], np.stack([K] * 2), c2w, 10).point) == 0
+
+
+def test_group_median_hand_worked():
+    from sparis.priors.tracks import _group_median
+
+    out = _group_median(np.array([2, 0, 2, 2, 0, 3]), np.array([5.0, 1, 3, 4, 2, 7]), 5)
+    assert np.allclose(out, [1.5, np.nan, 4.0, 7.0, np.nan], equal_nan=True)
