@@ -14,7 +14,7 @@ import threading
 import time
 import uuid
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from enum import StrEnum
 from pathlib import Path
 from typing import Any
@@ -230,30 +230,16 @@ class Job:
             error = JobError(
                 row["error_code"], row["error_message"] or "", row["error_field"], row["error_file"]
             )
-        return cls(
-            id=row["id"],
-            owner=row["owner"],
-            status=Status(row["status"]),
-            stage=row["stage"],
-            stage_progress=row["stage_progress"],
-            progress=row["progress"],
-            eta_s=row["eta_s"],
-            options=json.loads(row["options"]),
-            input=json.loads(row["input"]) if row["input"] else None,
-            timings=json.loads(row["timings"]),
-            error=error,
-            attempts=row["attempts"],
-            cancel_requested=bool(row["cancel_requested"]),
-            from_stage=row["from_stage"],
-            worker=row["worker"],
-            heartbeat=row["heartbeat"],
-            created=row["created"],
-            updated=row["updated"],
-            queued_at=row["queued_at"],
-            started=row["started"],
-            finished=row["finished"],
-            dispatched=row["dispatched"],
-        )
+        parsed = {
+            "status": Status(row["status"]),
+            "options": json.loads(row["options"]),
+            "input": json.loads(row["input"]) if row["input"] else None,
+            "timings": json.loads(row["timings"]),
+            "error": error,
+            "cancel_requested": bool(row["cancel_requested"]),
+        }
+        # every other field is its column as stored
+        return cls(**{f.name: parsed[f.name] if f.name in parsed else row[f.name] for f in fields(cls)})
 
     @property
     def terminal(self) -> bool:

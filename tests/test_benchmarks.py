@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 from benchmarks.reconstruct import main
+from sparis.pipeline.stages import NAMES
 
 
 def test_reconstruct_benchmark_tiny_mode(capsys):
@@ -14,16 +15,7 @@ def test_reconstruct_benchmark_tiny_mode(capsys):
     (row,) = doc["scenes"]
     assert "error" not in row, row
     assert 0 <= row["fscore"] <= 1 and row["peak_rss_mb"] > 0
-    assert set(row["seconds"]) == {
-        "input",
-        "sampling",
-        "matches",
-        "poses",
-        "priors",
-        "training",
-        "mesh",
-        "metrics",
-    }
+    assert set(row["seconds"]) == set(NAMES)  # every stage of the registry
     assert "fscore" in row["baseline_tsdf"] and doc["medians"]["fscore"] == row["fscore"]
     # COLMAP runs (or says why not); 32 x 32 images give SIFT too little to triangulate, so F is 0
     assert "fscore" in row["baseline_colmap"] or "bench" in row["baseline_colmap"]["error"]

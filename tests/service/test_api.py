@@ -12,6 +12,7 @@ import numpy as np
 from PIL import Image
 
 from service.auth import hash_token
+from sparis.pipeline.stages import NAMES
 from tests.service.conftest import multipart, wait_for
 
 PROBLEM = "application/problem+json"
@@ -49,16 +50,7 @@ def test_submit_runs_to_success_with_results(client, tiny_files):
         time.sleep(0.02)
     assert job["status"] == "succeeded", job
     assert seen == sorted(seen) and job["progress"] == 1.0
-    assert set(job["timings"]) == {
-        "input",
-        "sampling",
-        "matches",
-        "poses",
-        "priors",
-        "training",
-        "mesh",
-        "metrics",
-    }
+    assert set(job["timings"]) == set(NAMES)  # every stage of the registry
     jid = job["id"]
     ply = client.get(f"/v1/jobs/{jid}/mesh")
     assert ply.status_code == 200 and ply.content.startswith(b"ply")
