@@ -140,20 +140,8 @@ def match_pairs(
             m = refine_subpixel(
                 grey[a], grey[b], m, config.matcher.refine_window, config.matcher.refine_max_shift
             )
-        xa, xb = _t(m.xy_a), _t(m.xy_b)
-        keep = (symmetric_epipolar_distance(F, xa, xb) <= gate).numpy() if len(xa) else np.zeros(0, bool)
-        w = epipolar_weight(F, xa[keep], xb[keep], config.epipolar_variant, config.gamma).numpy()
-        out.append(
-            PairMatches(
-                a,
-                b,
-                m.xy_a[keep],
-                m.xy_b[keep],
-                m.certainty[keep],
-                w.astype(np.float32),
-                raw=len(m.certainty),
-            )
-        )
+        raw = PairMatches(a, b, m.xy_a, m.xy_b, m.certainty, np.ones_like(m.certainty), len(m.certainty))
+        out.append(_gated(raw, F, gate, config))
         if progress:
             progress(n + 1, len(pairs))
     return out
@@ -166,18 +154,21 @@ def verify_matches(
     refined ones), weighted under them."""
     out = []
     for pm in matches:
-        a, b = pm.a, pm.b
-        F = fundamental_from_poses(_t(K[a]), _t(c2w[a]), _t(K[b]), _t(c2w[b]))
-        xa, xb = _t(pm.xy_a), _t(pm.xy_b)
-        if not len(xa):
-            out.append(pm)
-            continue
-        keep = (symmetric_epipolar_distance(F, xa, xb) <= config.max_epipolar_px).numpy()
-        w = epipolar_weight(F, xa[keep], xb[keep], config.epipolar_variant, config.gamma).numpy()
-        out.append(
-            PairMatches(a, b, pm.xy_a[keep], pm.xy_b[keep], pm.certainty[keep], w.astype(np.float32), pm.raw)
-        )
+        F = fundamental_from_poses(_t(K[pm.a]), _t(c2w[pm.a]), _t(K[pm.b]), _t(c2w[pm.b]))
+        out.append(_gated(pm, F, config.max_epipolar_px, config))
     return out
+
+
+def _gated(pm: PairMatches, F: torch.Tensor, gate_px: float, config: PriorConfig) -> PairMatches:
+    """``pm`` less the matches farther than ``gate_px`` from their epipolar lines under ``F``, weighted."""
+    if not len(pm.xy_a):
+        return pm
+    xa, xb = _t(pm.xy_a), _t(pm.xy_b)
+    keep = (symmetric_epipolar_distance(F, xa, xb) <= gate_px).numpy()
+    w = epipolar_weight(F, xa[keep], xb[keep], config.epipolar_variant, config.gamma).numpy()
+    return PairMatches(
+        pm.a, pm.b, pm.xy_a[keep], pm.xy_b[keep], pm.certainty[keep], w.astype(np.float32), pm.raw
+    )
 
 
 def _oriented(pm: PairMatches, ref: int) -> tuple[np.ndarray, np.ndarray]:
