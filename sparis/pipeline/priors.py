@@ -28,6 +28,7 @@ from sparis.priors.build import (
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
 from sparis.priors.matching import make_matcher
+from sparis.priors.geonormals import scene_geometry_normals
 from sparis.priors.normals import OnnxNormalEstimator
 from sparis.priors.planes import PlaneConfig, PlanePriors, view_plane_priors
 from sparis.priors.tracks import star_tracks
@@ -72,8 +73,9 @@ def run_poses(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
 
 def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = None) -> dict[str, Any]:
     """Stage ``priors``: source views, triangulated depth priors and statistics (vs GT depth if present);
-    normal priors from ``normal_model`` (ONNX) for the selected views when given; plane priors where a
-    normal map exists (input or estimated) and ``config.planes`` asks for them."""
+    normal priors from ``normal_model`` (ONNX) for the selected views when given; plane priors where
+    ``config.planes`` asks for them, on the input's or the estimated normal maps, else on normal maps
+    fitted to colour regions and priors (``config.geometry_normals``, normal source "geometry")."""
     views = bundle.sampling().selected.tolist()
     start = time.perf_counter()
     K, c2w = bundle.K, bundle.c2w
@@ -84,7 +86,16 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         estimator = OnnxNormalEstimator(normal_model)
         estimated = {v: estimator.estimate(bundle.image(v)).astype(np.float16) for v in views}
     normal_source = "onnx" if estimated else ("input" if bundle.has_extra("normals") else "none")
-    planes = bundle_plane_priors(bundle, priors, views, estimated, config.planes) if config.planes else {}
+    planes: dict[int, PlanePriors] = {}
+    if config.planes and normal_source == "none" and config.geometry_normals:
+        normal_source = "geometry"
+        images = {v: bundle.image(v).astype(np.float32) / np.float32(255.0) for v in views}
+        maps = scene_geometry_normals(
+            images, K, c2w, {p.view: (p.pixel, p.depth) for p in priors}, config.planes, config.geometry_normals
+        )
+        planes = view_plane_priors(priors, maps, images, K, c2w, config.planes) if maps else {}
+    elif config.planes:
+        planes = bundle_plane_priors(bundle, priors, views, estimated, config.planes)
     seconds = time.perf_counter() - start
     stats, pooled = _view_stats(bundle, priors, planes)
     summary = _prior_summary(stats, pooled)

@@ -18,6 +18,7 @@ from sparis.geometry.transforms import transform_points
 from sparis.geometry.triangulation import triangulate_midpoint
 from sparis.priors.angular import angular_score, choose_source
 from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
+from sparis.priors.geonormals import GeometryNormalConfig
 from sparis.priors.planes import PlaneConfig
 from sparis.priors.weights import epipolar_weight
 
@@ -43,6 +44,9 @@ class PriorConfig:
     poses: PoseRefineConfig | None = field(default_factory=PoseRefineConfig)
     #: plane priors where normal maps exist (None: none built); used when the loss weights them
     planes: PlaneConfig | None = field(default_factory=PlaneConfig)
+    #: where the input has no normal maps and no normal model is given, the plane priors' normal maps
+    #: come from colour regions and the priors (None: no plane priors then)
+    geometry_normals: GeometryNormalConfig | None = field(default_factory=GeometryNormalConfig)
 
 
 @dataclass

@@ -1,0 +1,231 @@
+"""Normals from the images and the triangulated priors, for captures without normal maps.
+
+No normal network can be loaded offline, so a view's normal map is built from what it has: colour
+regions (4-connected grid cells of similar mean colour, as :mod:`sparis.priors.planes` grows them) and
+the triangulated priors inside each region. A region's priors are split into planes by sequential
+RANSAC (inliers within ``inlier_rel`` of their depth); each cell takes the plane of most of its nearest
+priors, or nothing where they are off every plane. A plane must rest on priors spread in two directions
+of the image (a row of priors along an edge fixes no plane). The map feeds the plane priors as an input
+normal map would; cells without a plane have a zero normal. All in the view's camera frame (OpenCV axes,
+metres).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from sparis.priors.planes import PlaneConfig, _camera_rays, cell_centres, cell_grid, plane_regions
+
+
+@dataclass(frozen=True)
+class GeometryNormalConfig:
+    """How normals are fitted to the priors of colour regions."""
+
+    max_planes: int = 3  #: planes per colour region (sequential RANSAC)
+    min_inliers: int = 8  #: priors a plane needs
+    min_spread_cells: float = 1.5  #: the inliers' second principal spread in the image, in cells
+    inlier_rel: float = 0.02  #: a prior is on a plane within this fraction of its depth
+    samples: int = 128  #: RANSAC hypotheses per plane
+    neighbours: int = 5  #: a cell takes the plane of most of its this many nearest priors
+    #: ... when the nearest of them lies within this many cells: colour regions leak into neighbouring
+    #: surfaces of similar paint, and on realistic seed 7 cells beyond 8 cells were 37-64 % wrong
+    max_reach_cells: float = 6.0
+    max_colour: float | None = 0.03  #: colour-region threshold (None: the plane config's)
+    seed: int = 0
+    snap_deg: float = 10.0  #: a plane's normal within this of one of the scene's main directions takes it
+    direction_deg: float = 5.0  #: fitted normals within this of each other count as one main direction
+    min_direction_share: float = 0.05  #: a main direction carries at least this share of the inliers
+
+
+def _fit(points: np.ndarray) -> tuple[np.ndarray, float]:
+    centre = points.mean(0)
+    _, _, vt = np.linalg.svd(points - centre, full_matrices=False)
+    return vt[-1], float(vt[-1] @ centre)
+
+
+def region_planes(
+    points: np.ndarray,
+    pixel: np.ndarray,
+    stride: int,
+    config: GeometryNormalConfig,
+    rng: np.random.Generator,
+    directions: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Split one region's priors into planes.
+
+    Args:
+        points: ``(N, 3)`` camera-frame prior points (metres); pixel ``(N, 2)`` their pixels.
+    Returns:
+        ``(N,)`` int64 plane index of each prior (0, 1, ...; in order of support), -1 off every plane,
+        and the planes ``(P, 5)`` as rows ``(n, d, inliers)`` with ``n . X = d``.
+    """
+    label = np.full(len(points), -1, np.int64)
+    planes = []
+    z = points[:, 2]
+    free = np.flatnonzero(label < 0)
+    for _ in range(config.max_planes):
+        if len(free) < config.min_inliers:
+            break
+        best = None
+        for _ in range(config.samples):
+            idx = rng.choice(free, 3, replace=False)
+            n = np.cross(points[idx[1]] - points[idx[0]], points[idx[2]] - points[idx[0]])
+            norm = np.linalg.norm(n)
+            if norm < 1e-12:
+                continue
+            n /= norm
+            inl = free[np.abs(points[free] @ n - n @ points[idx[0]]) < config.inlier_rel * z[free]]
+            if best is None or len(inl) > len(best):
+                best = inl
+        if best is None or len(best) < config.min_inliers:
+            break
+        n, d = _fit(points[best])  # refit, then take the refit's inliers once more
+        best = free[np.abs(points[free] @ n - d) < config.inlier_rel * z[free]]
+        if len(best) < config.min_inliers:
+            break
+        spread = np.linalg.svd(pixel[best] - pixel[best].mean(0), compute_uv=False)
+        if spread[1] / np.sqrt(len(best)) < config.min_spread_cells * stride:
+            break  # priors along a line (an edge): no plane
+        n, d = _fit(points[best])
+        if directions is not None and len(directions):
+            cos = directions @ n
+            i = int(np.argmax(np.abs(cos)))
+            if abs(cos[i]) > np.cos(np.deg2rad(config.snap_deg)):
+                # the fitted normal of a few noisy priors tilts; the scene's direction does not
+                n = directions[i] * np.sign(cos[i])
+                d = float(np.median(points[best] @ n))
+                best = free[np.abs(points[free] @ n - d) < config.inlier_rel * z[free]]
+                if len(best) < config.min_inliers:
+                    break
+                d = float(np.median(points[best] @ n))
+        if d > 0:  # normals towards the camera (n . X < 0 on the plane), as the normal maps' convention
+            n, d = -n, -d
+        label[best] = len(planes)
+        planes.append(np.concatenate([n, [d, len(best)]]))
+        free = np.flatnonzero(label < 0)
+    return label, np.asarray(planes).reshape(-1, 5)
+
+
+def main_directions(normals: np.ndarray, weights: np.ndarray, config: GeometryNormalConfig) -> np.ndarray:
+    """The scene's main plane directions (floor, walls, furniture faces) from fitted plane normals.
+
+    Greedy: the direction with the most inlier weight within ``direction_deg`` (sign ignored), its
+    weighted mean, then the next among the rest, while a direction carries ``min_direction_share``.
+
+    Args:
+        normals: ``(P, 3)`` unit normals, one frame; weights ``(P,)`` their inlier counts.
+    Returns:
+        ``(D, 3)`` unit directions.
+    """
+    out = []
+    left = np.ones(len(normals), bool)
+    cos_min = np.cos(np.deg2rad(config.direction_deg))
+    total = weights.sum()
+    while left.any():
+        near = (np.abs(normals @ normals[left].T) > cos_min) & left[:, None]
+        support = (near * weights[:, None]).sum(0)
+        i = int(np.argmax(support))
+        if support[i] < config.min_direction_share * total:
+            break
+        n0 = normals[left][i]
+        members = near[:, i]
+        signed = normals[members] * np.sign(normals[members] @ n0)[:, None]
+        d = (signed * weights[members, None]).sum(0)
+        out.append(d / np.linalg.norm(d))
+        left &= ~members
+    return np.asarray(out).reshape(-1, 3)
+
+
+def geometry_normals(
+    image: np.ndarray,
+    K: np.ndarray,
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    planes: PlaneConfig = PlaneConfig(),
+    config: GeometryNormalConfig = GeometryNormalConfig(),
+    directions: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """A view's normal map from its colour regions and priors.
+
+    Args:
+        image: ``(H, W, 3)`` colours; K ``(3, 3)``; pixel ``(N, 2)``, depth ``(N,)``: the view's
+            triangulated priors (z, metres); directions ``(D, 3)``: main directions, camera frame.
+    Returns:
+        ``(H, W, 3)`` float32 unit camera-frame normals pointing towards the camera, zero where no plane,
+        and the planes found ``(P, 5)``: rows ``(n, d, inliers)``.
+    """
+    s = planes.stride
+    H, W = image.shape[:2]
+    out = np.zeros((H, W, 3), np.float32)
+    found: list[np.ndarray] = []
+    if len(depth) < config.min_inliers:
+        return out, np.zeros((0, 5))
+    flat = np.zeros_like(image, dtype=np.float32)
+    flat[..., 2] = 1.0  # one normal everywhere: regions by colour alone
+    colour, cell_n = cell_grid(image, flat, s)
+    if config.max_colour is not None:
+        planes = replace(planes, max_colour=config.max_colour)
+    labels = plane_regions(colour, cell_n, planes)
+    h, w = labels.shape
+    cu = np.clip((pixel[:, 0] // s).astype(int), 0, w - 1)
+    cv = np.clip((pixel[:, 1] // s).astype(int), 0, h - 1)
+    inside = (pixel[:, 0] < w * s) & (pixel[:, 1] < h * s) & (pixel >= 0).all(-1)
+    prior_label = np.where(inside, labels[cv, cu], -1)
+    points = _camera_rays(K, pixel) * depth[:, None]
+    centres = cell_centres(h, w, s)
+    cell_normal = np.zeros((h * w, 3), np.float32)
+    rng = np.random.default_rng(config.seed)
+    flat_labels = labels.ravel()
+    for region in np.unique(prior_label[prior_label >= 0]):
+        on = np.flatnonzero(prior_label == region)
+        if len(on) < config.min_inliers:
+            continue
+        plane_of, fitted = region_planes(points[on], pixel[on], s, config, rng, directions)
+        if not len(fitted):
+            continue
+        found.append(fitted)
+        cells = np.flatnonzero(flat_labels == region)
+        k = min(config.neighbours, len(on))
+        dist, near = cKDTree(pixel[on]).query(centres[cells], k=k)
+        votes = plane_of[near.reshape(len(cells), k)]
+        reach = dist.reshape(len(cells), k)[:, 0] <= config.max_reach_cells * s
+        for p in range(len(fitted)):
+            mine = ((votes == p).sum(1) * 2 > k) & reach  # most of the nearest priors lie on plane p
+            cell_normal[cells[mine]] = fitted[p, :3]
+    grid = cell_normal.reshape(h, w, 3)
+    out[: h * s, : w * s] = np.repeat(np.repeat(grid, s, axis=0), s, axis=1)
+    return out, np.concatenate(found) if found else np.zeros((0, 5))
+
+
+def scene_geometry_normals(
+    images: dict[int, np.ndarray],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    priors: dict[int, tuple[np.ndarray, np.ndarray]],
+    planes: PlaneConfig = PlaneConfig(),
+    config: GeometryNormalConfig = GeometryNormalConfig(),
+) -> dict[int, np.ndarray]:
+    """Normal maps of every view: planes fitted freely, the scene's main directions from them, then
+    fitted again with normals snapped to those directions.
+
+    Args:
+        images: view -> ``(H, W, 3)`` colours; K ``(V, 3, 3)``, c2w ``(V, 4, 4)``: all views; priors:
+            view -> triangulated ``(pixel (N, 2), z (N,))``.
+    Returns:
+        view -> ``(H, W, 3)`` float32 camera-frame normal map (zero where no plane).
+    """
+    views = [v for v in images if v in priors]
+    first = {v: geometry_normals(images[v], K[v], *priors[v], planes, config)[1] for v in views}
+    world = [f[:, :3] @ c2w[v][:3, :3].T for v, f in first.items() if len(f)]
+    if not world:
+        return {}
+    weights = np.concatenate([f[:, 4] for f in first.values() if len(f)])
+    directions = main_directions(np.concatenate(world), weights, config)
+    # directions are world-frame rows: x_cam = R^T x_world, so rows times R
+    return {
+        v: geometry_normals(images[v], K[v], *priors[v], planes, config, directions @ c2w[v][:3, :3])[0]
+        for v in views
+    }
