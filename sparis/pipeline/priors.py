@@ -27,8 +27,8 @@ from sparis.priors.build import (
 )
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
-from sparis.priors.matching import make_matcher
 from sparis.priors.geonormals import scene_geometry_normals
+from sparis.priors.matching import make_matcher
 from sparis.priors.normals import OnnxNormalEstimator
 from sparis.priors.planes import PlaneConfig, PlanePriors, view_plane_priors
 from sparis.priors.tracks import star_tracks
@@ -91,7 +91,12 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         normal_source = "geometry"
         images = {v: bundle.image(v).astype(np.float32) / np.float32(255.0) for v in views}
         maps = scene_geometry_normals(
-            images, K, c2w, {p.view: (p.pixel, p.depth) for p in priors}, config.planes, config.geometry_normals
+            images,
+            K,
+            c2w,
+            {p.view: (p.pixel, p.depth) for p in priors},
+            config.planes,
+            config.geometry_normals,
         )
         planes = view_plane_priors(priors, maps, images, K, c2w, config.planes) if maps else {}
     elif config.planes:

@@ -17,8 +17,8 @@ from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.geometry.transforms import transform_points
 from sparis.geometry.triangulation import triangulate_midpoint
 from sparis.priors.angular import angular_score, choose_source
-from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
 from sparis.priors.geonormals import GeometryNormalConfig
+from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
 from sparis.priors.planes import PlaneConfig
 from sparis.priors.weights import epipolar_weight
 

@@ -19,6 +19,8 @@ from scipy.spatial import cKDTree
 
 from sparis.priors.planes import PlaneConfig, _camera_rays, cell_centres, cell_grid, plane_regions
 
+DEFAULT_PLANES = PlaneConfig()
+
 
 @dataclass(frozen=True)
 class GeometryNormalConfig:
@@ -63,7 +65,7 @@ def region_planes(
         and the planes ``(P, 5)`` as rows ``(n, d, inliers)`` with ``n . X = d``.
     """
     label = np.full(len(points), -1, np.int64)
-    planes = []
+    planes: list[np.ndarray] = []
     z = points[:, 2]
     free = np.flatnonzero(label < 0)
     for _ in range(config.max_planes):
@@ -144,7 +146,7 @@ def geometry_normals(
     K: np.ndarray,
     pixel: np.ndarray,
     depth: np.ndarray,
-    planes: PlaneConfig = PlaneConfig(),
+    planes: PlaneConfig = DEFAULT_PLANES,
     config: GeometryNormalConfig = GeometryNormalConfig(),
     directions: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -205,7 +207,7 @@ def scene_geometry_normals(
     K: np.ndarray,
     c2w: np.ndarray,
     priors: dict[int, tuple[np.ndarray, np.ndarray]],
-    planes: PlaneConfig = PlaneConfig(),
+    planes: PlaneConfig = DEFAULT_PLANES,
     config: GeometryNormalConfig = GeometryNormalConfig(),
 ) -> dict[int, np.ndarray]:
     """Normal maps of every view: planes fitted freely, the scene's main directions from them, then

@@ -106,7 +106,9 @@ def test_scene_normals_come_out_in_every_views_camera_frame():
     wall = np.array([0.0, 0.0, -1.0])
     pixel, z = _on_plane(wall, -2.0, _grid(4, 92, 4, 60))
     c2w = np.stack([np.eye(4), np.eye(4)])
-    out = scene_geometry_normals({0: image, 1: image}, np.stack([K, K]), c2w, {0: (pixel, z), 1: (pixel, z)}, PLANES)
+    out = scene_geometry_normals(
+        {0: image, 1: image}, np.stack([K, K]), c2w, {0: (pixel, z), 1: (pixel, z)}, PLANES
+    )
     assert set(out) == {0, 1}
     for m in out.values():
         painted = np.abs(m).sum(-1) > 0
