@@ -55,10 +55,16 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         seconds[stage.name] = round(time.perf_counter() - start, 2)
     truth = true_depth(scene)
     names = bundle.names
-    views_priors = read_priors(bundle).triangulated
+    stored = read_priors(bundle)
+    views_priors = stored.triangulated
     per_view, pooled = sample_accuracy(
         {v: (p.pixel, p.depth) for v, p in views_priors.items()},
         {v: truth[names[v]] for v in views_priors if names[v] in truth},
+    )
+    # plane priors (from normal maps fitted to the priors where the input has none): one per grid cell
+    _, plane_pooled = sample_accuracy(
+        {v: (p.pixel, p.depth) for v, p in stored.plane.items()},
+        {v: truth[names[v]] for v in stored.plane if names[v] in truth},
     )
     counts = [len(p.depth) for p in views_priors.values()]
     pose_error = _pose_error(bundle, scene)
@@ -72,6 +78,8 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "min_prior_pixels": min(counts) if counts else 0,
         "median_prior_pixels": float(statistics.median(counts)) if counts else 0.0,
         "accuracy": pooled,
+        "plane_accuracy": plane_pooled,
+        "plane_views": len(stored.plane),
         "poses": {**bundle.pose_info(), **pose_error},
         "targets_met": bool(
             pooled["count"]

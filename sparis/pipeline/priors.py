@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
@@ -98,7 +98,10 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
             config.planes,
             config.geometry_normals,
         )
-        planes = view_plane_priors(priors, maps, images, K, c2w, config.planes) if maps else {}
+        geo = config.geometry_normals
+        by_colour = (geo.max_colour or config.planes.max_colour) if geo.propagate_by_colour else None
+        plane_config = replace(config.planes, max_free_fraction=geo.max_free_fraction)
+        planes = view_plane_priors(priors, maps, images, K, c2w, plane_config, by_colour) if maps else {}
     elif config.planes:
         planes = bundle_plane_priors(bundle, priors, views, estimated, config.planes)
     seconds = time.perf_counter() - start

@@ -36,6 +36,13 @@ class GeometryNormalConfig:
     #: surfaces of similar paint, and on realistic seed 7 cells beyond 8 cells were 37-64 % wrong
     max_reach_cells: float = 6.0
     max_colour: float | None = 0.03  #: colour-region threshold (None: the plane config's)
+    #: carry planes into other views' colour regions, onto the cells that land on the plane's cells
+    propagate_by_colour: bool = True
+    #: a region goes when more of its points lie in another view's free space (its free points always
+    #: go): fitted planes reach past their surface a little at the edges, so the whole region is not
+    #: dropped for that (realistic seed 7: plane cells 30 % of the image at 0.05, 42 % at 0.2, 93-96 %
+    #: within 5 cm either way)
+    max_free_fraction: float = 0.2
     seed: int = 0
     snap_deg: float = 10.0  #: a plane's normal within this of one of the scene's main directions takes it
     direction_deg: float = 5.0  #: fitted normals within this of each other count as one main direction

@@ -15,7 +15,7 @@ then floats in front of the other. Such planes cross space other views saw throu
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import torch
@@ -318,6 +318,7 @@ def propagate_planes(
     K: np.ndarray,
     c2w: np.ndarray,
     config: PlaneConfig = PlaneConfig(),
+    colour_regions: float | None = None,
 ) -> dict[int, PlanePriors]:
     """Carry planes found in some views into regions of other views that see the same plane.
 
@@ -327,6 +328,11 @@ def propagate_planes(
     ``min_overlap_cells`` and ``min_inlier_fraction`` fall on the cells of that plane in s. Cells that land
     inside s's image elsewhere (occluded there, or another surface) get nothing; cells outside it extend
     the plane. Where the region has priors of its own they must agree, as in :func:`plane_priors`.
+
+    With ``colour_regions`` (normal maps fitted to the priors, which have no normal where a view has no
+    priors) the target's regions are grown by colour alone at that threshold, no normal is compared,
+    and only cells that land on the plane's cells in s take it: colour regions leak into neighbouring
+    surfaces, so nothing is extended past what s saw.
 
     Args:
         planes: view -> its plane priors; images, normals: view -> ``(H, W, 3)`` colours and camera-frame
@@ -350,7 +356,15 @@ def propagate_planes(
     out = {}
     for t in images:
         colour, cell_n = cell_grid(images[t], normals[t], s)
-        labels = plane_regions(colour, cell_n, config)
+        if colour_regions is not None:
+            cell_n = np.zeros_like(cell_n)
+            cell_n[..., 2] = 1.0
+            labels = plane_regions(colour, cell_n, replace(config, max_colour=colour_regions))
+            h, w = labels.shape
+            if t in maps:  # cells with a plane of t's own keep it; labels past t's own ones
+                labels = np.where((labels >= 0) & (maps[t] < 0), labels + h * w, -1)
+        else:
+            labels = plane_regions(colour, cell_n, config)
         h, w = labels.shape
         centres = cell_centres(h, w, s)
         rays = _camera_rays(K[t], centres)
@@ -370,7 +384,7 @@ def propagate_planes(
             mean_colour = colour.reshape(-1, 3)[cells].mean(0)
             best = None
             for v, src_label, n, d, src_colour, cert in sources:
-                if v == t or abs(n @ n_t) < cos_min:
+                if v == t or (colour_regions is None and abs(n @ n_t) < cos_min):
                     continue
                 if np.abs(mean_colour - src_colour).mean() >= config.max_colour_views:
                     continue
@@ -399,7 +413,8 @@ def propagate_planes(
                 ):
                     continue
                 if best is None or member.sum() > best[0]:
-                    best = (member.sum(), z, ok & (member | ~inside), n_c, d_c, cert)
+                    extend = ~inside if colour_regions is None else np.zeros_like(inside)
+                    best = (member.sum(), z, ok & (member | extend), n_c, d_c, cert)
             if best is None:
                 continue
             _, z, keep, n_c, d_c, cert = best
@@ -449,9 +464,11 @@ def view_plane_priors(
     K: np.ndarray,
     c2w: np.ndarray,
     config: PlaneConfig = PlaneConfig(),
+    colour_regions: float | None = None,
 ) -> dict[int, PlanePriors]:
     """Plane priors of every view with a normal map and triangulated priors, after the free-space check,
-    then (``config.propagate``) the planes carried into the other views with images and normal maps.
+    then (``config.propagate``) the planes carried into the other views with images and normal maps
+    (``colour_regions``: into colour regions, see :func:`propagate_planes`).
 
     Args:
         priors: the views' :class:`~sparis.priors.build.ViewPriors`; normals, images: view -> ``(H, W, 3)``
@@ -487,6 +504,7 @@ def view_plane_priors(
         K,
         c2w,
         config,
+        colour_regions,
     )
     for v, pl in drop_free_space_regions(carried, K, c2w, seen, config).items():
         kept[v] = _merge(kept.get(v), pl)

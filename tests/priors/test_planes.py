@@ -230,3 +230,20 @@ def test_no_plane_is_carried_against_other_colours_or_the_views_own_priors():
         planes, {0: image, 1: image}, {0: normals, 1: normals}, {0: none, 1: own}, Ks, c2w, CFG
     )
     assert out == {}
+
+
+def test_by_colour_a_plane_reaches_only_cells_on_its_cells_and_ignores_normals():
+    image, normals = _maps([0, 0, -1])
+    source = image.copy()
+    source[:, 72:] = 0.8
+    Ks, c2w = _two_views()
+    planes = {0: _wall_view0(source)}
+    none = (np.zeros((0, 2)), np.zeros(0))
+    unknown = np.zeros_like(normals)  # a fitted normal map with no plane in view 1
+    out = propagate_planes(
+        planes, {0: source, 1: image}, {0: normals, 1: unknown}, {0: none, 1: none}, Ks, c2w, CFG, 0.06
+    )
+    # as above, but column 11 (outside view 0) is not extended: colour regions leak past surfaces
+    cols = np.unique(out[1].pixel[:, 0] // 8).astype(int).tolist()
+    assert cols == [0, 1, 2, 3, 4, 5, 6, 7]
+    np.testing.assert_allclose(out[1].depth, 2.0, rtol=1e-6)
