@@ -49,8 +49,10 @@ class JobContext:
         data_dir: Path,
         threads: int | None = None,
         sync: Syncer | None = None,
+        model_dir: Path | None = None,
     ):
         self.store, self.job_id = store, job.id
+        self.model_dir = model_dir  #: the operator's model folder (``onnx_model`` names resolve there too)
         self.sync = sync  #: pushes output/ to the object store (None: no object store)
         self.threads = threads  #: torch threads for the job (None: torch's default)
         self.options: dict[str, Any] = job.options
@@ -150,7 +152,9 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
         return None
     files = settings.job_files()
     sync = Syncer(files, job_id, settings.storage_sync_s) if files.remote else None
-    ctx = JobContext(store, job, settings.data_dir, threads=settings.job_threads, sync=sync)
+    ctx = JobContext(
+        store, job, settings.data_dir, threads=settings.job_threads, sync=sync, model_dir=settings.model_dir
+    )
     status, fetched = Status.FAILED, False
     error: JobError | None = None
     try:

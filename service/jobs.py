@@ -64,9 +64,20 @@ class Jobs:
         from sparis.pipeline.options import OptionError, parse_options
 
         try:
-            parse_options(values)
+            options = parse_options(values)
         except OptionError as err:
             raise ApiError(422, err.code, err.message, field=f"options.{err.field}") from None
+        if options.onnx_model is not None:
+            try:  # a server path is never taken: a model uploaded with the job or in the model folder
+                uploads.safe_name(options.onnx_model, field="options.onnx_model")
+            except ApiError:
+                raise ApiError(
+                    422,
+                    "invalid_option",
+                    "onnx_model names a model uploaded with the job (e.g. models/matcher.onnx) or one in "
+                    "the server's model folder, not a path on the server",
+                    field="options.onnx_model",
+                ) from None
         return dict(values)
 
     # --- submission ------------------------------------------------------------------------------------
@@ -86,7 +97,7 @@ class Jobs:
             raw = (await raw.read()).decode("utf-8", "replace")
         try:
             values = json.loads(raw)
-        except ValueError:
+        except (ValueError, RecursionError):  # RecursionError: nesting deeper than the parser's stack
             raise ApiError(422, "invalid_options", "options must be a JSON object", field="options") from None
         options = self.options(values)
         files = [f for f in form.getlist("files") if isinstance(f, UploadFile)]
@@ -98,6 +109,7 @@ class Jobs:
                 422, "invalid_part", "send either files parts or one archive part", field="archive"
             )
         names = [uploads.safe_name(f.filename or "") for f in files]
+        uploads.path_conflicts(names)
         mesh = form.get("gt_mesh")
         if mesh is not None and not isinstance(mesh, UploadFile):
             raise ApiError(422, "invalid_part", "gt_mesh must be a file", field="gt_mesh")
@@ -128,8 +140,8 @@ class Jobs:
                 await run_in_threadpool(uploads.write_file, mesh.file, dest, budget, "gt_mesh")
             if files or archives:
                 job = await self.commit(job)
-        except ApiError:
-            # a one-shot submission that fails validation leaves nothing behind
+        except BaseException:
+            # a one-shot submission that fails, whatever failed, leaves nothing behind
             self.store.delete(job.id)
             uploads.remove_tree(paths.root)
             raise
@@ -168,6 +180,15 @@ class Jobs:
         if not paths.input.is_dir():
             raise ApiError(409, "no_files", "no dataset files were uploaded")
         summary = await run_in_threadpool(uploads.validate_dataset, paths.input, self.settings)
+        self.check_views(job, summary["views"])
+        model = job.options.get("onnx_model")
+        if model is not None and uploads.model_path(model, paths.input, self.settings.model_dir) is None:
+            raise ApiError(
+                422,
+                "model_not_found",
+                f"onnx_model {model!r} is neither uploaded with this job nor in the server's model folder",
+                field="options.onnx_model",
+            )
         gt = sorted(paths.root.glob("gt_mesh.*"))
         if gt:
             summary["gt_mesh"] = await run_in_threadpool(uploads.validate_mesh, gt[0])
@@ -183,6 +204,24 @@ class Jobs:
         self.store.log(job.id, f"queued: {summary['views']} views ({summary['format']})")
         self.executor.notify()
         return self.reload(job)
+
+    @staticmethod
+    def check_views(job: Job, available: int) -> None:
+        """What the method cannot do is refused before it is queued (422)."""
+        if available < 2:
+            raise ApiError(
+                422,
+                "too_few_views",
+                f"the dataset has {available} view; reconstruction needs at least 2 overlapping views",
+            )
+        asked = job.options.get("views")
+        if asked is not None and asked > available:
+            raise ApiError(
+                422,
+                "invalid_option",
+                f"views={asked}, but the dataset has {available} views",
+                field="options.views",
+            )
 
     # --- control ---------------------------------------------------------------------------------------
 
@@ -203,6 +242,8 @@ class Jobs:
             )
         if job.status not in TERMINAL:
             raise ApiError(409, "wrong_state", f"job is {job.status}; only a finished job can be restarted")
+        if job.input is None:
+            raise ApiError(409, "wrong_state", "job was never committed: it has no dataset to run on")
         self.check_queue()
         if not self.store.queue(job.id, from_stage=from_stage):
             raise ApiError(409, "wrong_state", "job changed state; try again")

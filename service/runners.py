@@ -3,13 +3,14 @@ walks the stages with a delay (and an optional failure) for fast API tests."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import time
 from pathlib import Path
 
 from service.job_process import JobCanceled, JobContext, JobFailed
 from service.store import STAGES
-from service.uploads import dataset_path
+from service.uploads import dataset_path, model_path
 
 MESH_FORMATS = ("ply", "obj", "glb")
 
@@ -46,6 +47,13 @@ class PipelineRunner:
 
         try:
             options = parse_options(ctx.options)
+            if options.onnx_model is not None:  # checked at commit; the file may have gone since
+                path = model_path(options.onnx_model, ctx.input_dir, ctx.model_dir)
+                if path is None:
+                    raise JobFailed(
+                        "model_not_found", f"onnx_model {options.onnx_model!r} is gone", "onnx_model"
+                    )
+                options = dataclasses.replace(options, onnx_model=str(path))
             if ctx.from_stage and (scene / "zarr.json").exists():
                 Bundle.open(scene, mode="a").reset(ctx.from_stage)
                 ctx.log(f"restart from stage {ctx.from_stage}: it and later stages are redone")

@@ -72,6 +72,8 @@ class OptionInfo(BaseModel):
     default: Any
     choices: list[str] | None = None
     minimum: int | None = None
+    maximum: int | None = None
+    pattern: str | None = Field(None, description="a string option's values match this regex")
     help: str
 
 

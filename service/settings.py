@@ -45,6 +45,13 @@ class Settings(BaseSettings):
     job_threads: int | None = Field(None, ge=1, description="torch threads per job (default: torch's)")
 
     max_upload_bytes: int = Field(4 * GIB, description="largest total upload of one job")
+    model_dir: Path | None = Field(
+        None,
+        description="folder of ONNX models a job may name in onnx_model (else: only its own uploads)",
+    )
+    max_archive_ratio: float = Field(
+        100.0, gt=1, description="an archive may expand to at most this many times its size (zip bombs)"
+    )
     max_images: int = Field(1000, ge=1, description="most views in one job")
     max_pixels: int = Field(50_000_000, ge=1, description="most pixels in one image")
     max_queued: int = Field(100, ge=1, description="most jobs waiting; beyond it submissions get 429")

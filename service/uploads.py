@@ -3,12 +3,14 @@ escapes and bombs, and the validation of a committed dataset (torch-free: the da
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import os
 import shutil
 import tarfile
 import uuid
 import zipfile
+import zlib
 from collections.abc import AsyncIterator, Iterable
 from pathlib import Path, PurePosixPath
 from typing import IO, Any
@@ -19,6 +21,10 @@ from service.settings import Settings
 ARCHIVE_SUFFIXES = (".zip", ".tar", ".tar.gz", ".tgz", ".tar.bz2", ".tar.xz")
 MESH_SUFFIXES = (".ply", ".obj")
 CHUNK = 1 << 20
+#: a path component's most UTF-8 bytes: 255 (the file systems' limit) less the temporary name's 39
+MAX_COMPONENT_BYTES = 200
+#: errors of a corrupt or truncated archive member, beyond the archive modules' own
+_CORRUPT = (zipfile.BadZipFile, tarfile.TarError, zlib.error, EOFError)
 
 
 def safe_name(name: str, field: str = "files") -> str:
@@ -32,25 +38,74 @@ def safe_name(name: str, field: str = "files") -> str:
         or (len(name) > 1 and name[1] == ":")
     )
     parts = PurePosixPath(name).parts
-    if bad or not parts or any(p in ("..", ".", "") or len(p) > 255 for p in parts) or parts[0] == ".sparis":
+    too_long = any(len(p.encode("utf-8", "surrogatepass")) > MAX_COMPONENT_BYTES for p in parts)
+    if bad or not parts or too_long or any(p in ("..", ".", "") for p in parts) or parts[0] == ".sparis":
+        why = f"a part is over {MAX_COMPONENT_BYTES} bytes" if too_long else "not a relative path"
         raise ApiError(
             400,
             "invalid_path",
-            f"file name {name!r} is not a relative path inside the dataset",
+            f"file name {name[:300]!r} is not a relative path inside the dataset ({why})",
             field=field,
-            file=name,
+            file=name[:300],
         )
     return "/".join(parts)
+
+
+def path_conflicts(names: Iterable[str], field: str = "files") -> None:
+    """400 ``path_conflict`` when one name is a folder of another (``images`` and ``images/0.png``)."""
+    names = list(names)
+    folders = {
+        "/".join(PurePosixPath(n).parts[:i]) for n in names for i in range(1, len(PurePosixPath(n).parts))
+    }
+    for name in names:
+        if name in folders:
+            raise ApiError(
+                400,
+                "path_conflict",
+                f"{name!r} is both a file and a folder in this upload",
+                field=field,
+                file=name,
+            )
+
+
+def model_path(name: str, input_dir: Path, model_dir: Path | None) -> Path | None:
+    """The file a job's ``onnx_model`` names: one uploaded with the job (a dataset-relative path), else
+    one in the operator's ``model_dir``; None when neither has it. Names are confined (:func:`safe_name`),
+    so no other server path is ever opened or reported on."""
+    rel = safe_name(name, field="options.onnx_model")
+    for root in (input_dir, model_dir):
+        if root is not None and (Path(root) / rel).is_file():
+            return Path(root) / rel
+    return None
+
+
+def os_error(err: OSError, name: str) -> ApiError:
+    """The answer to a failed write: 507 on a full disk, 409 where a file and a folder share a name."""
+    if err.errno in (errno.ENOSPC, errno.EDQUOT):
+        return ApiError(507, "insufficient_storage", "the server's disk is full; nothing was kept", file=name)
+    if isinstance(err, (IsADirectoryError, NotADirectoryError, FileExistsError)):
+        return ApiError(
+            409, "path_conflict", f"{name!r} clashes with a file or folder of that name", file=name
+        )
+    if err.errno == errno.ENAMETOOLONG:
+        return ApiError(400, "invalid_path", f"file name {name[:300]!r} is too long", file=name[:300])
+    raise err
 
 
 class Sink:
     """Writes a stream to ``dest`` atomically (temp file + fsync + rename), hashing and counting it."""
 
-    def __init__(self, dest: Path, limit: int, name: str):
+    def __init__(self, dest: Path, limit: int, name: str, too_large: ApiError | None = None):
         self.dest, self.limit, self.name = dest, limit, name
-        dest.parent.mkdir(parents=True, exist_ok=True)
+        self.too_large = too_large or ApiError(
+            413, "upload_too_large", f"upload exceeds the limit of {limit} bytes", file=name
+        )
         self.tmp = dest.parent / f".{dest.name}.{uuid.uuid4().hex}.part"
-        self.fh: IO[bytes] = open(self.tmp, "wb")  # closed in finish or abort
+        try:
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            self.fh: IO[bytes] = open_part(self.tmp)  # closed in finish or abort
+        except OSError as err:
+            raise os_error(err, name) from None
         self.sha = hashlib.sha256()
         self.size = 0
 
@@ -58,15 +113,21 @@ class Sink:
         self.size += len(chunk)
         if self.size > self.limit:
             self.abort()
-            raise ApiError(
-                413, "upload_too_large", f"upload exceeds the limit of {self.limit} bytes", file=self.name
-            )
+            raise self.too_large
         self.sha.update(chunk)
-        self.fh.write(chunk)
+        try:
+            self.fh.write(chunk)
+        except OSError as err:
+            self.abort()
+            raise os_error(err, self.name) from None
 
     def finish(self, expected_sha256: str | None = None) -> tuple[int, str]:
-        self.fh.flush()
-        os.fsync(self.fh.fileno())
+        try:
+            self.fh.flush()
+            os.fsync(self.fh.fileno())
+        except OSError as err:
+            self.abort()
+            raise os_error(err, self.name) from None
         self.fh.close()
         digest = self.sha.hexdigest()
         if expected_sha256 and expected_sha256.lower() != digest:
@@ -77,13 +138,25 @@ class Sink:
                 f"sha256 of the received bytes is {digest}, expected {expected_sha256}",
                 file=self.name,
             )
-        os.replace(self.tmp, self.dest)
+        try:
+            os.replace(self.tmp, self.dest)
+        except OSError as err:
+            self.tmp.unlink(missing_ok=True)
+            raise os_error(err, self.name) from None
         return self.size, digest
 
     def abort(self) -> None:
         if not self.fh.closed:
-            self.fh.close()
+            try:
+                self.fh.close()
+            except OSError:  # a full disk fails the flush on close too; the file goes anyway
+                pass
         self.tmp.unlink(missing_ok=True)
+
+
+def open_part(path: Path) -> IO[bytes]:
+    """The temporary file an upload is written to (a seam: tests give it a full disk)."""
+    return open(path, "wb")
 
 
 async def write_stream(
@@ -99,8 +172,10 @@ async def write_stream(
     return sink.finish(sha256)
 
 
-def write_file(src: IO[bytes], dest: Path, limit: int, name: str) -> tuple[int, str]:
-    sink = Sink(dest, limit, name)
+def write_file(
+    src: IO[bytes], dest: Path, limit: int, name: str, too_large: ApiError | None = None
+) -> tuple[int, str]:
+    sink = Sink(dest, limit, name, too_large)
     try:
         while chunk := src.read(CHUNK):
             sink.write(chunk)
@@ -114,8 +189,18 @@ def is_archive(name: str) -> bool:
     return name.lower().endswith(ARCHIVE_SUFFIXES)
 
 
-def _members(archive: Path) -> Iterable[tuple[str, int, bool, tuple[str, Any]]]:
-    """(name, size, is_regular_file, handle) per member; links and devices come out as not regular."""
+def _members(archive: Path) -> Iterable[tuple[str, int, int, bool, tuple[str, Any]]]:
+    """(name, size, compressed size, is_regular_file, handle) per member; links and devices come out as
+    not regular. A corrupt or truncated archive is 400 ``invalid_archive``."""
+    try:
+        yield from _read_members(archive)
+    except _CORRUPT as err:
+        raise ApiError(
+            400, "invalid_archive", f"the archive is corrupt or truncated ({err})", field="archive"
+        ) from None
+
+
+def _read_members(archive: Path) -> Iterable[tuple[str, int, int, bool, tuple[str, Any]]]:
     if zipfile.is_zipfile(archive):
         with zipfile.ZipFile(archive) as zf:
             for info in zf.infolist():
@@ -123,29 +208,32 @@ def _members(archive: Path) -> Iterable[tuple[str, int, bool, tuple[str, Any]]]:
                     raise ApiError(
                         400, "invalid_archive", "archives may not contain links", file=info.filename
                     )
-                yield info.filename, info.file_size, not info.is_dir(), ("zip", info)
+                yield info.filename, info.file_size, info.compress_size, not info.is_dir(), ("zip", info)
         return
     try:
         tf = tarfile.open(archive)
-    except tarfile.TarError:
+    except tarfile.ReadError:
         raise ApiError(
             400, "invalid_archive", "archive is neither a zip nor a tar file", field="archive"
         ) from None
     with tf:
-        for member in tf.getmembers():
+        for member in tf.getmembers():  # reads the whole (compressed) stream: truncation shows here
             if member.issym() or member.islnk() or member.isdev() or member.isfifo():
                 raise ApiError(
                     400, "invalid_archive", "archives may not contain links or devices", file=member.name
                 )
-            yield member.name, member.size, member.isfile(), ("tar", member)
+            yield member.name, member.size, member.size, member.isfile(), ("tar", member)
 
 
 def extract_archive(archive: Path, dest: Path, settings: Settings) -> list[tuple[str, int, str]]:
-    """Extract into ``dest``; every name checked first (no ``../``, no links), total size and file count
-    bounded (zip bombs). A single top-level folder is stripped. Returns (name, size, sha256) per file."""
+    """Extract into ``dest``; every name checked first (no ``../``, no links, no file that is also a
+    folder), total size and file count bounded, and the bytes actually written bounded as they are
+    written: at most ``max_archive_ratio`` times the archive's size in all, and a zip member at most
+    that times its compressed size (zip bombs; the headers' sizes may lie). A single top-level folder is
+    stripped. Returns (name, size, sha256) per file."""
     entries = []
     total = 0
-    for name, size, regular, _ in _members(archive):
+    for name, size, _packed, regular, _ in _members(archive):
         if not regular:
             continue
         safe_name(name.rstrip("/"), field="archive")
@@ -159,19 +247,34 @@ def extract_archive(archive: Path, dest: Path, settings: Settings) -> list[tuple
         raise ApiError(400, "invalid_archive", "archive holds no files", field="archive")
     if len(entries) > 20 * settings.max_images + 100:
         raise ApiError(413, "too_many_files", f"archive holds {len(entries)} files", field="archive")
+    path_conflicts([safe_name(n, field="archive") for n in entries], field="archive")
     tops = {PurePosixPath(n).parts[0] for n in entries}
     strip = len(tops) == 1 and all(len(PurePosixPath(n).parts) > 1 for n in entries)
     written = []
-    budget = settings.max_upload_bytes
-    for name, _size, regular, handle in _members(archive):
+    ratio = settings.max_archive_ratio
+    budget = min(settings.max_upload_bytes, int(ratio * max(archive.stat().st_size, 1)))
+    for name, _size, packed, regular, handle in _members(archive):
         if not regular:
             continue
         rel = safe_name(name, field="archive")
         if strip:
             rel = "/".join(PurePosixPath(rel).parts[1:])
         kind, info = handle
-        with _open_member(archive, kind, info) as src:
-            size, sha = write_file(src, dest / rel, budget, rel)  # actual bytes, not the header's claim
+        limit = budget if kind == "tar" else min(budget, int(ratio * max(packed, 1)) + CHUNK)
+        bomb = ApiError(
+            413,
+            "archive_bomb",
+            f"the archive expands more than {ratio:g} times its size (or over the upload limit)",
+            field="archive",
+            file=rel,
+        )
+        try:
+            with _open_member(archive, kind, info) as src:
+                size, sha = write_file(src, dest / rel, limit, rel, bomb)  # bytes read, not the header's
+        except _CORRUPT as err:
+            raise ApiError(
+                400, "invalid_archive", f"member {rel!r} is corrupt ({err})", field="archive", file=rel
+            ) from None
         budget -= size
         written.append((rel, size, sha))
     return written

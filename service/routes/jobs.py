@@ -31,6 +31,8 @@ from service.store import STATUSES, TERMINAL
 from service.store import Job as StoredJob
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+#: the largest offset or id a query may name: beyond SQL's 64-bit integers a query fails in the database
+MAX_INT = 2**53
 Caller = Annotated[Principal, Depends(principal)]
 MEDIA = {"ply": "application/x-ply", "obj": "model/obj", "glb": "model/gltf-binary"}
 
@@ -105,6 +107,8 @@ async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONRes
     if kind == "application/json":
         try:
             body = CreateRequest.model_validate(json.loads(await request.body() or b"{}"))
+        except RecursionError:  # nesting deeper than the parser's stack
+            raise ApiError(422, "invalid_request", "the JSON body is nested too deeply") from None
         except (ValueError, TypeError) as err:
             raise ApiError(422, "invalid_request", f'body must be {{"options": {{...}}}} ({err})') from None
         return _created(jobs.create_empty(body.options, caller))
@@ -129,7 +133,7 @@ def list_jobs(
     caller: Caller,
     status: Annotated[str | None, Query(description="only jobs in this status")] = None,
     limit: Annotated[int, Query(ge=1, le=500)] = 50,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0,
 ) -> JobList:
     if status is not None and status not in STATUSES:
         raise ApiError(422, "invalid_request", f"status must be one of {', '.join(STATUSES)}", field="status")
@@ -242,7 +246,7 @@ def _zip_tree(src: Path, target: Path) -> None:
 def logs(
     jobs: JobsDep,
     job: OwnedJob,
-    since: Annotated[int, Query(ge=0, description="only lines after this id")] = 0,
+    since: Annotated[int, Query(ge=0, le=MAX_INT, description="only lines after this id")] = 0,
     limit: Annotated[int, Query(ge=1, le=10000)] = 1000,
 ) -> LogList:
     lines = jobs.store.logs(job.id, since, limit)
@@ -254,7 +258,7 @@ async def events(
     request: Request,
     jobs: JobsDep,
     job: OwnedJob,
-    since: Annotated[int, Query(ge=0, description="log lines after this id")] = 0,
+    since: Annotated[int, Query(ge=0, le=MAX_INT, description="log lines after this id")] = 0,
 ) -> StreamingResponse:
     """Server-sent events: ``job`` (the job, on every change) and ``log`` (each new line); the stream
     ends after the job reaches a final status."""

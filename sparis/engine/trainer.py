@@ -47,10 +47,29 @@ class TrainingDiverged(SparisError):
         super().__init__("training_diverged", message, field="training")
 
 
+class DeviceUnavailable(SparisError):
+    """The device a run asks for does not exist on this machine."""
+
+    def __init__(self, message: str):
+        super().__init__("device_unavailable", message, field="device")
+
+
 def resolve_device(name: str) -> torch.device:
+    """``auto`` (CUDA when there is one), ``cpu``, ``cuda[:N]`` or ``mps``; a device this machine lacks
+    (or a name torch does not know) is :class:`DeviceUnavailable`."""
     if name == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    return torch.device(name)
+    try:
+        device = torch.device(name)
+    except RuntimeError:
+        raise DeviceUnavailable(f"{name!r} is not a torch device") from None
+    if device.type == "cuda":
+        count = torch.cuda.device_count() if torch.cuda.is_available() else 0
+        if (device.index or 0) >= count:
+            raise DeviceUnavailable(f"{name!r} asked for, but this machine has {count} CUDA device(s)")
+    elif device.type == "mps" and not torch.backends.mps.is_available():
+        raise DeviceUnavailable("'mps' asked for, but this machine has no MPS device")
+    return device
 
 
 class Trainer:

@@ -7,6 +7,7 @@ without importing the method.
 from __future__ import annotations
 
 import dataclasses
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -29,8 +30,20 @@ SAMPLING_NAMES = ("all", "uniform", "coverage")
 MATCHER_NAMES = ("xfeat", "sift", "onnx")
 
 
-def _opt(default: Any, help: str, choices: tuple[str, ...] | None = None, minimum: int | None = None):
-    return field(default=default, metadata={"help": help, "choices": choices, "minimum": minimum})
+def _opt(
+    default: Any,
+    help: str,
+    choices: tuple[str, ...] | None = None,
+    minimum: int | None = None,
+    maximum: int | None = None,
+    pattern: str | None = None,
+):
+    meta = {"help": help, "choices": choices, "minimum": minimum, "maximum": maximum, "pattern": pattern}
+    return field(default=default, metadata=meta)
+
+
+#: torch devices by form; whether the machine that runs the job has it is checked there
+DEVICE_PATTERN = r"^(auto|cpu|cuda|cuda:[0-9]{1,2}|mps)$"
 
 
 @dataclass(frozen=True)
@@ -40,17 +53,22 @@ class JobOptions:
     profile: str = _opt(
         "fast", "method profile: smoke (seconds), fast (CPU default), paper (GPU)", PROFILE_NAMES
     )
-    views: int | None = _opt(None, "number of views to use (default: all)", minimum=1)
+    views: int | None = _opt(None, "number of views to use (default: all)", minimum=2, maximum=10_000)
     sampling: str | None = _opt(
         None, "view sampling (default: coverage when views is set, else all)", SAMPLING_NAMES
     )
     matcher: str = _opt("xfeat", "matcher backend: xfeat (default), sift, onnx (user model)", MATCHER_NAMES)
     onnx_model: str | None = _opt(None, "path of the dense matcher model for matcher onnx (on the server)")
-    iterations: int | None = _opt(None, "override the profile's training iterations", minimum=1)
+    #: the paper's schedule is 200k; a bound keeps one job from holding a slot for days
+    iterations: int | None = _opt(
+        None, "override the profile's training iterations", minimum=1, maximum=1_000_000
+    )
     ablation: str | None = _opt(None, "a loss ablation of the paper's Table 3", ABLATION_NAMES)
     angular_filter: bool = _opt(True, "false: choose source views by most matches (ablation)")
     refine_poses: bool = _opt(True, "false: use the given poses as they are (no bundle adjustment)")
-    device: str = _opt("auto", "torch device: auto (cuda if available), cpu, cuda, cuda:N")
+    device: str = _opt(
+        "auto", "torch device: auto (cuda if available), cpu, cuda, cuda:N, mps", pattern=DEVICE_PATTERN
+    )
 
 
 class OptionError(SparisError, ValueError):
@@ -66,7 +84,7 @@ def _type_name(annotation: str) -> str:
 
 
 def describe() -> list[dict[str, Any]]:
-    """Every option: name, type, default, nullable, choices, minimum, help."""
+    """Every option: name, type, default, nullable, choices, minimum, maximum, pattern, help."""
     rows = []
     for f in dataclasses.fields(JobOptions):
         annotation = str(f.type)
@@ -78,6 +96,8 @@ def describe() -> list[dict[str, Any]]:
                 "default": f.default,
                 "choices": list(f.metadata["choices"]) if f.metadata["choices"] else None,
                 "minimum": f.metadata["minimum"],
+                "maximum": f.metadata["maximum"],
+                "pattern": f.metadata["pattern"],
                 "help": f.metadata["help"],
             }
         )
@@ -109,6 +129,10 @@ def parse_options(values: dict[str, Any]) -> JobOptions:
             raise OptionError("invalid_option", name, f"must be one of {row['choices']}, got {value!r}")
         if row["minimum"] is not None and value < row["minimum"]:
             raise OptionError("invalid_option", name, f"must be >= {row['minimum']}, got {value}")
+        if row["maximum"] is not None and value > row["maximum"]:
+            raise OptionError("invalid_option", name, f"must be <= {row['maximum']}, got {value}")
+        if row["pattern"] and not re.fullmatch(row["pattern"], value):
+            raise OptionError("invalid_option", name, f"must match {row['pattern']}, got {value[:100]!r}")
     options = JobOptions(**values)
     if options.matcher == "onnx" and not options.onnx_model:
         raise OptionError("invalid_option", "onnx_model", "matcher onnx needs onnx_model")

@@ -12,7 +12,7 @@ from pathlib import Path
 from sparis.data.bundle import Bundle
 from sparis.data.sampling import SamplingConfig
 from sparis.engine.config import ReconstructionConfig, profile
-from sparis.engine.trainer import Cancelled, Progress
+from sparis.engine.trainer import Cancelled, Progress, resolve_device
 from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.mesh.codec import export_mesh, read_mesh
 from sparis.metrics.codec import read_metrics
@@ -63,6 +63,7 @@ def reconstruct(
     output.mkdir(parents=True, exist_ok=True)
     url = output / "scene.zarr"
     sampling, priors, recon = configs(options)
+    resolve_device(recon.train.device)  # a device this machine lacks fails now, not after matching
     timings: dict[str, float] = {}
 
     def done(stage: str, start: float, info: dict | None = None) -> None:

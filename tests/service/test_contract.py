@@ -91,6 +91,11 @@ def test_option_names_match_the_engine():
         ({"profile": None}, "invalid_option", "profile"),
         ({"angular_filter": "yes"}, "invalid_option", "angular_filter"),
         ({"matcher": "onnx"}, "invalid_option", "onnx_model"),
+        ({"iterations": 10**12}, "invalid_option", "iterations"),
+        ({"views": 100_000}, "invalid_option", "views"),
+        ({"views": 1}, "invalid_option", "views"),
+        ({"device": "banana"}, "invalid_option", "device"),
+        ({"device": "cuda:999"}, "invalid_option", "device"),
         ([], "invalid_options", "options"),
     ],
 )
