@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import logging
+import tempfile
 import threading
 import time
 from collections.abc import AsyncIterator
@@ -51,6 +52,11 @@ def clean_expired(settings: Settings, store: JobStore, now: float | None = None)
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or Settings()
     settings.data_dir.mkdir(parents=True, exist_ok=True)
+    # multipart parts past 1 MiB spool to temporary files: inside the data folder, whose free space the
+    # upload limits protect, not the system's /tmp (the API process's only use of tempfile)
+    spool = settings.data_dir / "spool"
+    spool.mkdir(exist_ok=True)
+    tempfile.tempdir = str(spool)
     store = JobStore(settings.resolved_database_url())
     store.migrate()
     stop = threading.Event()

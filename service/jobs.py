@@ -165,10 +165,14 @@ class Jobs:
             dest = paths.root / f"gt_mesh{Path(name).suffix}"
         else:
             dest = paths.input / name
+        limit = self.settings.max_upload_bytes
         existing = {f["name"]: f["size"] for f in self.store.files(job.id)}
-        budget = self.settings.max_upload_bytes - (self.store.upload_bytes(job.id) - existing.get(name, 0))
-        size, sha = await uploads.write_stream(body, dest, budget, name, sha256)
-        self.store.put_file(job.id, name, size, sha)
+        budget = limit - (self.store.upload_bytes(job.id) - existing.get(name, 0))
+
+        def admit(size: int, sha: str) -> bool:  # parallel uploads may have used the budget meanwhile
+            return self.store.reserve_file(job.id, name, size, sha, limit)
+
+        size, sha = await uploads.write_stream(body, dest, budget, name, sha256, admit)
         return name, size, sha
 
     async def commit(self, job: Job) -> Job:

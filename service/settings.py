@@ -45,6 +45,7 @@ class Settings(BaseSettings):
     job_threads: int | None = Field(None, ge=1, description="torch threads per job (default: torch's)")
 
     max_upload_bytes: int = Field(4 * GIB, description="largest total upload of one job")
+    max_json_bytes: int = Field(1 << 20, ge=1024, description="largest JSON request body (a job's options)")
     model_dir: Path | None = Field(
         None,
         description="folder of ONNX models a job may name in onnx_model (else: only its own uploads)",

@@ -505,6 +505,26 @@ class JobStore:
             )
             cur.execute("UPDATE jobs SET updated = ? WHERE id = ?", (time.time(), job_id))
 
+    def reserve_file(self, job_id: str, name: str, size: int, sha256: str, limit: int) -> bool:
+        """Record a file only if the job's files, this one replacing any of its name, stay within
+        ``limit`` bytes; False (and nothing recorded) otherwise. One transaction with the job's row
+        locked, so parallel uploads (from any API process) cannot overrun the budget together."""
+        with self.db.transaction() as cur:
+            if self.db.postgres:  # SQLite's BEGIN IMMEDIATE already serialises writers
+                cur.execute("SELECT id FROM jobs WHERE id = ? FOR UPDATE", (job_id,))
+            row = cur.execute(
+                "SELECT COALESCE(SUM(size), 0) AS n FROM files WHERE job_id = ? AND name <> ?", (job_id, name)
+            ).fetchone()
+            if int(row["n"] if row else 0) + size > limit:
+                return False
+            cur.execute("DELETE FROM files WHERE job_id = ? AND name = ?", (job_id, name))
+            cur.execute(
+                "INSERT INTO files (job_id, name, size, sha256) VALUES (?, ?, ?, ?)",
+                (job_id, name, size, sha256),
+            )
+            cur.execute("UPDATE jobs SET updated = ? WHERE id = ?", (time.time(), job_id))
+        return True
+
     def files(self, job_id: str) -> list[dict]:
         return self.db.query("SELECT name, size, sha256 FROM files WHERE job_id = ? ORDER BY name", (job_id,))
 

@@ -11,7 +11,7 @@ import tarfile
 import uuid
 import zipfile
 import zlib
-from collections.abc import AsyncIterator, Iterable
+from collections.abc import AsyncIterator, Callable, Iterable
 from pathlib import Path, PurePosixPath
 from typing import IO, Any
 
@@ -121,7 +121,10 @@ class Sink:
             self.abort()
             raise os_error(err, self.name) from None
 
-    def finish(self, expected_sha256: str | None = None) -> tuple[int, str]:
+    def finish(
+        self, expected_sha256: str | None = None, admit: Callable[[int, str], bool] | None = None
+    ) -> tuple[int, str]:
+        """Put the file in place; ``admit(size, sha256)``, called just before, may refuse it (413)."""
         try:
             self.fh.flush()
             os.fsync(self.fh.fileno())
@@ -138,6 +141,12 @@ class Sink:
                 f"sha256 of the received bytes is {digest}, expected {expected_sha256}",
                 file=self.name,
             )
+        if self.dest.is_dir():  # before it is recorded: the rename below would fail
+            self.tmp.unlink(missing_ok=True)
+            raise os_error(IsADirectoryError(errno.EISDIR, "is a folder"), self.name)
+        if admit is not None and not admit(self.size, digest):
+            self.tmp.unlink(missing_ok=True)
+            raise self.too_large
         try:
             os.replace(self.tmp, self.dest)
         except OSError as err:
@@ -160,7 +169,12 @@ def open_part(path: Path) -> IO[bytes]:
 
 
 async def write_stream(
-    chunks: AsyncIterator[bytes], dest: Path, limit: int, name: str, sha256: str | None = None
+    chunks: AsyncIterator[bytes],
+    dest: Path,
+    limit: int,
+    name: str,
+    sha256: str | None = None,
+    admit: Callable[[int, str], bool] | None = None,
 ) -> tuple[int, str]:
     sink = Sink(dest, limit, name)
     try:
@@ -169,7 +183,7 @@ async def write_stream(
     except BaseException:
         sink.abort()
         raise
-    return sink.finish(sha256)
+    return sink.finish(sha256, admit)
 
 
 def write_file(

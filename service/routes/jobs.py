@@ -92,6 +92,22 @@ def _created(job: StoredJob) -> JSONResponse:
     return JSONResponse(body, status_code=201, headers={"Location": f"/v1/jobs/{job.id}"})
 
 
+def _counting(receive: Any, limit: int) -> Any:
+    """An ASGI ``receive`` that stops a request body at ``limit`` bytes (413), however it is sent."""
+    seen = 0
+
+    async def wrapped() -> Any:
+        nonlocal seen
+        message = await receive()
+        if message["type"] == "http.request":
+            seen += len(message.get("body", b""))
+            if seen > limit:
+                raise ApiError(413, "upload_too_large", f"the body exceeds the limit of {limit} bytes")
+        return message
+
+    return wrapped
+
+
 @router.post("", status_code=201, response_model=Job, openapi_extra=_MULTIPART_DOC)
 async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONResponse:
     """Submit a job. Multipart with ``files`` or ``archive``: validated and queued at once (201, queued).
@@ -99,11 +115,15 @@ async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONRes
     (201, uploading): ``PUT /v1/jobs/{id}/files/{name}`` then ``POST /v1/jobs/{id}/commit``."""
     settings = jobs.settings
     kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
-    length = int(request.headers.get("content-length") or 0)
-    if length > settings.max_upload_bytes:
-        raise ApiError(
-            413, "upload_too_large", f"upload exceeds the limit of {settings.max_upload_bytes} bytes"
-        )
+    limit = settings.max_json_bytes if kind == "application/json" else settings.max_upload_bytes
+    try:
+        length = int(request.headers.get("content-length") or 0)
+    except ValueError:
+        raise ApiError(400, "invalid_request", "Content-Length is not a number") from None
+    if length > limit:
+        raise ApiError(413, "upload_too_large", f"the body exceeds the limit of {limit} bytes")
+    # the header may be absent (chunked) or lie: the bytes are counted as they arrive
+    request = Request(request.scope, _counting(request.receive, limit))
     if kind == "application/json":
         try:
             body = CreateRequest.model_validate(json.loads(await request.body() or b"{}"))
@@ -119,6 +139,8 @@ async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONRes
     jobs.check_disk()
     try:
         form = await request.form(max_files=20 * settings.max_images + 10, max_fields=100)
+    except ApiError:
+        raise
     except Exception as err:  # malformed multipart
         raise ApiError(400, "invalid_multipart", f"cannot parse the multipart body ({err})") from None
     try:

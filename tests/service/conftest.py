@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import os
+import signal
+import socket
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -10,6 +15,7 @@ from fastapi.testclient import TestClient
 
 from service.app import create_app
 from service.settings import Settings
+from sparis_client import Client
 
 FAKE = "service.runners:FakeRunner"
 
@@ -66,3 +72,72 @@ def wait_for(
             return job
         time.sleep(0.05)
     raise AssertionError(f"job {job_id} did not reach {statuses}: {job}")
+
+
+# --- a real `sparis serve` process on a free port ---------------------------------------------------
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Server:
+    def __init__(self, data: Path, **env: str):
+        self.data, self.port = data, _free_port()
+        self.env = {**os.environ, "SPARIS_JOB_THREADS": "2", **env}
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.proc: subprocess.Popen | None = None
+
+    def start(self) -> Server:
+        cmd = [
+            sys.executable,
+            "-m",
+            "sparis.cli",
+            "serve",
+            "--port",
+            str(self.port),
+            "--data",
+            str(self.data),
+        ]
+        self.log = open(self.data.parent / f"server-{self.port}.log", "ab")
+        self.proc = subprocess.Popen(cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT)
+        deadline = time.monotonic() + 60
+        with Client(self.url, retries=0) as client:
+            while True:
+                try:
+                    client.health()
+                    return self
+                except Exception:
+                    assert self.proc.poll() is None, "server exited at start"
+                    assert time.monotonic() < deadline, "server did not start"
+                    time.sleep(0.2)
+
+    def kill(self) -> None:
+        assert self.proc is not None
+        self.proc.send_signal(signal.SIGKILL)
+        self.proc.wait(10)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+        self.log.close()
+
+
+@pytest.fixture
+def server_factory(tmp_path):
+    servers: list[Server] = []
+
+    def make(**env: str) -> Server:
+        server = Server(tmp_path / "data", **env).start()
+        servers.append(server)
+        return server
+
+    yield make
+    for server in servers:
+        server.stop()

@@ -8,7 +8,10 @@ import io
 import json
 import struct
 import tarfile
+import tempfile
+import time
 import zipfile
+from pathlib import Path
 
 import pytest
 
@@ -245,3 +248,67 @@ def test_a_job_never_committed_cannot_be_restarted(client):
     job = client.post("/v1/jobs", json={"options": {}}).json()["id"]
     assert client.post(f"/v1/jobs/{job}/cancel").json()["status"] == "canceled"
     _problem(client.post(f"/v1/jobs/{job}/restart"), 409, "wrong_state")
+
+
+def _chunks(total: int, piece: bytes = b" " * 65536):
+    for _ in range(total // len(piece)):
+        yield piece
+
+
+def test_bodies_are_limited_by_the_bytes_that_arrive(make_client, tiny_files, tmp_path):
+    client = make_client(max_upload_bytes=2_000_000, max_json_bytes=100_000)
+    json_headers = {"content-type": "application/json"}
+    # chunked (no Content-Length): stopped at the limit, not read whole
+    _problem(
+        client.post("/v1/jobs", content=_chunks(5_000_000), headers=json_headers), 413, "upload_too_large"
+    )
+    lying = {**json_headers, "content-length": "10"}
+    _problem(
+        client.post("/v1/jobs", content=b"{" + b" " * 200_000 + b"}", headers=lying), 413, "upload_too_large"
+    )
+
+    boundary = "sparisboundary"
+
+    def multipart_stream():
+        head = 'Content-Disposition: form-data; name="files"; filename="a.png"\r\n\r\n'
+        yield f"--{boundary}\r\n{head}".encode()
+        yield from _chunks(5_000_000)
+        yield f"\r\n--{boundary}--\r\n".encode()
+
+    r = client.post(
+        "/v1/jobs",
+        content=multipart_stream(),
+        headers={"content-type": f"multipart/form-data; boundary={boundary}"},
+    )
+    _problem(r, 413, "upload_too_large")
+    _nothing_kept(client, tmp_path / "data")
+    assert client.post("/v1/jobs", files=multipart(tiny_files)).status_code == 201  # still serving
+    # what the multipart parser spools lies in the data folder, not the system's /tmp
+    assert Path(tempfile.gettempdir()) == tmp_path / "data" / "spool"
+
+
+def test_parallel_file_uploads_cannot_overrun_the_budget(server_factory):
+    """Against a real server: four slow 3 MB uploads at once, a 5 MB budget."""
+    import concurrent.futures
+
+    import httpx
+
+    server = server_factory(SPARIS_MAX_UPLOAD_BYTES="5000000")
+    with httpx.Client(base_url=server.url, timeout=60) as http:
+        job = http.post("/v1/jobs", json={"options": {}}).json()["id"]
+
+        def put(i):
+            def slow():  # every upload is under way before any of them ends
+                for _ in range(6):
+                    time.sleep(0.15)
+                    yield b"x" * 500_000
+
+            return http.put(f"/v1/jobs/{job}/files/part{i}.bin", content=slow()).status_code
+
+        with concurrent.futures.ThreadPoolExecutor(4) as pool:
+            codes = sorted(pool.map(put, range(4)))
+        files = http.get(f"/v1/jobs/{job}/files").json()["files"]
+    assert codes == [200, 413, 413, 413]
+    assert len(files) == 1 and files[0]["size"] == 3_000_000
+    names = {p.name for p in (server.data / "jobs" / job / "input").iterdir()}
+    assert names == {files[0]["name"]}  # the refused ones left no file

@@ -76,3 +76,13 @@ def test_lifecycle(store):
     )
     store.delete(job.id)
     assert store.get(job.id) is None and store.logs(job.id) == []
+
+
+def test_reserve_file_keeps_the_budget(store):
+    store.migrate()
+    job = store.create({}, None)
+    assert store.reserve_file(job.id, "a.png", 600, "aa", limit=1000)
+    assert not store.reserve_file(job.id, "b.png", 500, "bb", limit=1000)  # 600 + 500 > 1000
+    assert store.reserve_file(job.id, "a.png", 900, "cc", limit=1000)  # replacing a.png: 900 alone
+    assert store.files(job.id) == [{"name": "a.png", "size": 900, "sha256": "cc"}]
+    assert store.upload_bytes(job.id) == 900
