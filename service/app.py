@@ -14,6 +14,7 @@ from fastapi import FastAPI
 
 from service import __version__, errors
 from service.routes import jobs, system
+from service.schemas import Problem
 from service.settings import Settings
 from service.storage import StorageError
 from service.store import JobStore
@@ -52,11 +53,6 @@ def clean_expired(settings: Settings, store: JobStore, now: float | None = None)
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or Settings()
     settings.data_dir.mkdir(parents=True, exist_ok=True)
-    # multipart parts past 1 MiB spool to temporary files: inside the data folder, whose free space the
-    # upload limits protect, not the system's /tmp (the API process's only use of tempfile)
-    spool = settings.data_dir / "spool"
-    spool.mkdir(exist_ok=True)
-    tempfile.tempdir = str(spool)
     store = JobStore(settings.resolved_database_url())
     store.migrate()
     stop = threading.Event()
@@ -68,6 +64,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @contextlib.asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        # multipart parts past 1 MiB spool to temporary files: inside the data folder, whose free space
+        # the upload limits protect, not the system's /tmp (tempfile's one setting, while serving)
+        spool = settings.data_dir / "spool"
+        spool.mkdir(exist_ok=True)
+        system_tmp, tempfile.tempdir = tempfile.tempdir, str(spool)
         executor = app.state.executor
         executor.start()
         thread = threading.Thread(target=janitor, name="sparis-janitor", daemon=True)
@@ -82,6 +83,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         finally:
             stop.set()
             executor.stop()
+            tempfile.tempdir = system_tmp
 
     app = FastAPI(
         title="Sparis",
@@ -96,4 +98,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     errors.install(app)
     app.include_router(system.router)
     app.include_router(jobs.router)
+    document = app.openapi
+
+    def openapi() -> dict:  # the error bodies' schema, which the routes' responses refer to
+        schema = document()
+        schema["components"]["schemas"]["Problem"] = Problem.model_json_schema()
+        return schema
+
+    app.openapi = openapi  # type: ignore[method-assign]
     return app

@@ -115,11 +115,12 @@ class CeleryExecutor(Executor):
     def recover(self) -> None:
         """Running jobs whose heartbeat stopped (their worker died) go back to the queue."""
         for job in self.store.stale(time.time() - self.settings.lease_s):
-            if job.attempts >= MAX_ATTEMPTS:
-                message = f"the job's worker was lost {job.attempts} times"
+            if job.crashes + 1 >= MAX_ATTEMPTS:
+                message = f"the job's worker was lost {job.crashes + 1} times"
+                self.store.crashed(job.id)
                 self.store.finish(job.id, Status.FAILED, JobError("worker_lost", message))
                 continue
-            self.store.requeue(job.id)
+            self.store.requeue(job.id, crashed=True)
             self.store.log(
                 job.id,
                 f"worker {job.worker} lost (no heartbeat for {self.settings.lease_s:.0f} s); queued again",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
@@ -63,3 +64,45 @@ def install(app: FastAPI) -> None:
     async def _unexpected(request: Request, err: Exception) -> JSONResponse:
         log.exception("unexpected error on %s %s", request.method, request.url.path)
         return _response(ApiError(500, "internal_error", "internal error; the server log has the details"))
+
+
+#: The codes each error status carries (docs/service.md has the meanings), for the OpenAPI document.
+CODES: dict[int, list[str]] = {
+    400: ["invalid_path", "invalid_archive", "path_conflict", "checksum_mismatch", "invalid_multipart"],
+    401: ["missing_token", "invalid_token"],
+    403: ["forbidden"],
+    404: ["job_not_found", "not_found", "result_missing"],
+    405: ["method_not_allowed"],
+    409: ["not_ready", "wrong_state", "no_files", "path_conflict"],
+    413: ["upload_too_large", "too_many_images", "image_too_large", "too_many_files", "archive_bomb"],
+    415: ["unsupported_media_type"],
+    422: [
+        "invalid_request",
+        "unknown_option",
+        "invalid_option",
+        "invalid_options",
+        "unknown_part",
+        "invalid_part",
+        "invalid_stage",
+        "invalid_gt_mesh",
+        "too_few_views",
+        "model_not_found",
+        "(the dataset codes of docs/formats.md)",
+    ],
+    429: ["queue_full"],
+    500: ["internal_error"],
+    503: ["storage_unavailable"],
+    507: ["insufficient_storage"],
+}
+
+
+def responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
+    """OpenAPI ``responses`` for these error statuses: problem+json bodies and their codes."""
+    schema = {"$ref": "#/components/schemas/Problem"}  # added to the document by the app
+    out: dict[int | str, dict[str, Any]] = {}
+    for status in statuses:
+        out[status] = {
+            "description": "codes: " + ", ".join(CODES[status]),
+            "content": {PROBLEM: {"schema": schema}},
+        }
+    return out

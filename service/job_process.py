@@ -188,7 +188,8 @@ def execute(store: JobStore, settings: Settings, job_id: str) -> str | None:
     return status
 
 
-#: A job whose process dies without finishing it is retried until it has had this many attempts.
+#: A job whose process dies without finishing it is retried until it has died this many times (a
+#: server restart or stop that terminates it does not count).
 MAX_ATTEMPTS = 3
 
 
@@ -206,11 +207,12 @@ def settle(
     elif job.cancel_requested:
         store.finish(job_id, Status.CANCELED)
         store.log(job_id, "job canceled (process terminated)")
-    elif job.attempts < MAX_ATTEMPTS:
-        store.requeue(job_id)
+    elif job.crashes + 1 < MAX_ATTEMPTS:
+        store.requeue(job_id, crashed=True)
         store.log(job_id, f"job process died (exit code {exitcode}); queued again")
     else:
-        message = f"the job process died {job.attempts} times (last exit code {exitcode})"
+        store.crashed(job_id)
+        message = f"the job process died {job.crashes + 1} times (last exit code {exitcode})"
         store.finish(job_id, Status.FAILED, JobError("worker_crashed", message))
     settled = store.get(job_id)
     return settled.status if settled else None

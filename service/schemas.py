@@ -6,8 +6,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from service.store import STAGES, Status
 from service.store import Job as StoredJob
-from service.store import Status
 
 
 class JobError(BaseModel):
@@ -29,6 +29,9 @@ class Job(BaseModel):
     started: float | None = None
     finished: float | None = None
     attempts: int = Field(description="times a process started this job (resumes count)")
+    crashes: int = Field(
+        0, description="times its process died; it fails after 3 (server restarts do not count)"
+    )
     cancel_requested: bool
     options: dict[str, Any]
     input: dict[str, Any] | None = Field(None, description="summary of the validated input")
@@ -100,7 +103,24 @@ class Info(BaseModel):
 
 class RestartRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
-    from_stage: str | None = Field(None, description="redo this stage and the later ones (default: resume)")
+    # an enum in the document; checked by the use case, so a wrong one is 422 invalid_stage
+    from_stage: str | None = Field(
+        None,
+        description="redo this stage and the later ones (default: resume)",
+        json_schema_extra={"enum": [*STAGES, None]},
+    )
+
+
+class Problem(BaseModel):
+    """Every error (RFC 9457 problem details, ``application/problem+json``)."""
+
+    type: str = Field(description="urn:sparis:error:CODE")
+    title: str
+    status: int
+    code: str = Field(description="stable, machine-readable (docs/service.md lists them)")
+    detail: str = Field(description="for people")
+    field: str | None = Field(None, description="the option, form part or dataset field at fault")
+    file: str | None = Field(None, description="the uploaded file at fault, as a path in the dataset")
 
 
 class CreateRequest(BaseModel):

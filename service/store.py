@@ -85,6 +85,8 @@ MIGRATIONS: list[str] = [
     """,
     # 2: when a queued job was last handed to the distributed queue (None: not yet, or queued again)
     "ALTER TABLE jobs ADD COLUMN dispatched REAL",
+    # 3: times the job's own process died; the retry limit counts these, not server restarts
+    "ALTER TABLE jobs ADD COLUMN crashes INTEGER NOT NULL DEFAULT 0",
 ]
 
 
@@ -212,6 +214,7 @@ class Job:
     timings: dict[str, float]  #: seconds per finished stage
     error: JobError | None
     attempts: int  #: times a process started it (resumes count)
+    crashes: int  #: times its process died without finishing it (the retry limit counts these)
     cancel_requested: bool
     from_stage: str | None  #: redo this stage and later ones on the next run (None: resume)
     worker: str | None  #: who holds its lease while running
@@ -439,14 +442,20 @@ class JobStore:
                 cur.execute("UPDATE jobs SET cancel_requested = 1, updated = ? WHERE id = ?", (now, job_id))
             return str(row["status"])
 
-    def requeue(self, job_id: str) -> None:
-        """running -> queued: its process was lost; it resumes from its last finished stage."""
+    def crashed(self, job_id: str) -> None:
+        """Count a death of the job's process that is not followed by a retry."""
+        with self.db.transaction() as cur:
+            cur.execute("UPDATE jobs SET crashes = crashes + 1 WHERE id = ?", (job_id,))
+
+    def requeue(self, job_id: str, crashed: bool = False) -> None:
+        """running -> queued: its process was lost (``crashed``: it died; otherwise the server stopped
+        or restarted under it); it resumes from its last finished stage."""
         now = time.time()
         with self.db.transaction() as cur:
             cur.execute(
                 "UPDATE jobs SET status = 'queued', worker = NULL, updated = ?, eta_s = NULL,"
-                " dispatched = NULL WHERE id = ? AND status = 'running'",
-                (now, job_id),
+                " dispatched = NULL, crashes = crashes + ? WHERE id = ? AND status = 'running'",
+                (now, int(crashed), job_id),
             )
 
     def running(self, worker: str | None = None) -> list[Job]:

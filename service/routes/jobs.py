@@ -14,7 +14,7 @@ from fastapi.responses import FileResponse, JSONResponse, Response, StreamingRes
 from starlette.concurrency import run_in_threadpool
 
 from service.auth import Principal, principal
-from service.errors import ApiError
+from service.errors import ApiError, responses
 from service.jobs import Jobs
 from service.schemas import (
     CreateRequest,
@@ -30,7 +30,8 @@ from service.schemas import (
 from service.store import STATUSES, TERMINAL
 from service.store import Job as StoredJob
 
-router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+# every job route may answer these; each route adds its own below
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"], responses=responses(401, 403, 404, 422, 500))
 #: the largest offset or id a query may name: beyond SQL's 64-bit integers a query fails in the database
 MAX_INT = 2**53
 Caller = Annotated[Principal, Depends(principal)]
@@ -108,7 +109,13 @@ def _counting(receive: Any, limit: int) -> Any:
     return wrapped
 
 
-@router.post("", status_code=201, response_model=Job, openapi_extra=_MULTIPART_DOC)
+@router.post(
+    "",
+    status_code=201,
+    response_model=Job,
+    openapi_extra=_MULTIPART_DOC,
+    responses=responses(400, 413, 415, 429, 503, 507),
+)
 async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONResponse:
     """Submit a job. Multipart with ``files`` or ``archive``: validated and queued at once (201, queued).
     Without files (multipart or JSON ``{"options": ...}``): an empty job for the resumable path
@@ -172,7 +179,7 @@ async def get_job(job: OwnedJob) -> Response:
     return Response(body, media_type="application/json")
 
 
-@router.put("/{job_id}/files/{name:path}", response_model=FileInfo)
+@router.put("/{job_id}/files/{name:path}", response_model=FileInfo, responses=responses(400, 409, 413, 507))
 async def put_file(
     request: Request,
     jobs: JobsDep,
@@ -192,25 +199,25 @@ def list_files(jobs: JobsDep, job: OwnedJob) -> FileList:
     return FileList(files=files, bytes=sum(f.size for f in files))
 
 
-@router.post("/{job_id}/commit", response_model=Job)
+@router.post("/{job_id}/commit", response_model=Job, responses=responses(409, 413, 429, 503))
 async def commit(jobs: JobsDep, job: OwnedJob) -> Job:
     """Validate the uploaded dataset and queue the job (409 unless it is uploading)."""
     return job_view(await jobs.commit(job))
 
 
-@router.post("/{job_id}/cancel", response_model=Job)
+@router.post("/{job_id}/cancel", response_model=Job, responses=responses(409))
 def cancel(jobs: JobsDep, job: OwnedJob) -> Job:
     """Cancel: a queued job ends now; a running one stops at its next check (then is terminated)."""
     return job_view(jobs.cancel(job))
 
 
-@router.post("/{job_id}/restart", response_model=Job)
+@router.post("/{job_id}/restart", response_model=Job, responses=responses(409, 429))
 def restart(jobs: JobsDep, job: OwnedJob, body: RestartRequest | None = None) -> Job:
     """Queue a finished job again: it resumes from its last finished stage, or redoes ``from_stage`` on."""
     return job_view(jobs.restart(job, body.from_stage if body else None))
 
 
-@router.delete("/{job_id}", status_code=204)
+@router.delete("/{job_id}", status_code=204, responses=responses(409, 503))
 def delete(jobs: JobsDep, job: OwnedJob) -> Response:
     """Delete a job and its files (409 while it runs: cancel it first)."""
     jobs.delete(job)
@@ -220,7 +227,8 @@ def delete(jobs: JobsDep, job: OwnedJob) -> Response:
 @router.get(
     "/{job_id}/mesh",
     responses={
-        200: {"content": {m: {} for m in MEDIA.values()}, "description": "the mesh (world frame, metres)"}
+        200: {"content": {m: {} for m in MEDIA.values()}, "description": "the mesh (world frame, metres)"},
+        **responses(409, 503),
     },
 )
 def mesh(
@@ -234,7 +242,7 @@ def mesh(
     return FileResponse(path, media_type=MEDIA[format], filename=f"{job.id}.{format}")
 
 
-@router.get("/{job_id}/metrics")
+@router.get("/{job_id}/metrics", responses=responses(409, 503))
 def metrics(jobs: JobsDep, job: OwnedJob) -> JSONResponse:
     """The job's metrics.json: the F-score family with a GT mesh, GT-free statistics always, timings."""
     path = jobs.ready(job).output / "metrics.json"
@@ -243,7 +251,7 @@ def metrics(jobs: JobsDep, job: OwnedJob) -> JSONResponse:
     return JSONResponse(json.loads(path.read_text()))
 
 
-@router.get("/{job_id}/bundle", responses={200: {"content": {"application/zip": {}}}})
+@router.get("/{job_id}/bundle", responses={200: {"content": {"application/zip": {}}}, **responses(409, 503)})
 async def bundle(jobs: JobsDep, job: OwnedJob) -> FileResponse:
     """The zarr scene bundle as one zip (made on first request, then kept)."""
     paths = await run_in_threadpool(jobs.ready, job)

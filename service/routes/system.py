@@ -5,13 +5,15 @@ from __future__ import annotations
 import os
 import shutil
 
-from fastapi import APIRouter, Request
+from fastapi import APIRouter, Depends, Request
 
 from service import __version__
+from service.auth import principal
+from service.errors import responses
 from service.schemas import Health, Info, OptionInfo, OptionList
 from service.store import STAGES, Status
 
-router = APIRouter(prefix="/v1", tags=["system"])
+router = APIRouter(prefix="/v1", tags=["system"], responses=responses(500))
 
 
 @router.get("/health", response_model=Health)
@@ -20,7 +22,10 @@ def health(request: Request) -> Health:
     return Health(status="ok")
 
 
-@router.get("/info", response_model=Info)
+# Open without a token: /v1/health (load balancers), /v1/options and the API description (/openapi.json,
+# /docs): what the service accepts, nothing about anyone's jobs. /v1/info counts every token's running
+# and queued jobs and states the server's limits, so it takes a token when tokens are on.
+@router.get("/info", response_model=Info, dependencies=[Depends(principal)], responses=responses(401))
 def info(request: Request) -> Info:
     settings, store = request.app.state.settings, request.app.state.store
     limits = {

@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 
 from sparis_client import Client
-from tests.service.test_e2e import Server
+from tests.service.conftest import Server
 
 PG_ADMIN = os.environ.get("SPARIS_TEST_POSTGRES", "postgresql://postgres@127.0.0.1:5432/postgres")
 BROKERS = {

@@ -242,7 +242,11 @@ def test_auth_tokens_and_ownership(make_client, tiny_files):
     problem(client.post(f"/v1/jobs/{jid}/cancel", headers=bob), 403, "forbidden")
     assert client.get("/v1/jobs", headers=bob).json()["total"] == 0
     assert client.get("/v1/jobs", headers=root).json()["total"] == 1
-    assert client.get("/v1/health").status_code == 200  # health needs no token
+    # what the service accepts is open; what it is doing (every token's job counts) is not
+    for open_path in ("/v1/health", "/v1/options", "/openapi.json", "/docs"):
+        assert client.get(open_path).status_code == 200, open_path
+    problem(client.get("/v1/info"), 401, "missing_token")
+    assert client.get("/v1/info", headers=bob).json()["auth"] is True
 
 
 def test_cancel_running_frees_the_slot_for_the_next_job(make_client, tiny_files):
@@ -294,6 +298,7 @@ def test_a_crashing_process_is_retried_then_failed(make_client, tiny_files):
     client = make_client(runner_args={"delay": 0.01, "steps": 1, "crash_at": "priors"})
     job = wait_for(client, submit(client, tiny_files).json()["id"])
     assert job["status"] == "failed" and job["error"]["code"] == "worker_crashed" and job["attempts"] == 3
+    assert job["crashes"] == 3
 
 
 def test_runtime_limit(make_client, tiny_files):
@@ -315,6 +320,26 @@ def test_server_restart_resumes_a_running_job(make_client, tiny_files):
     assert job["status"] == "succeeded" and job["attempts"] == 2
     logs = [line["line"] for line in client.get(f"/v1/jobs/{jid}/logs").json()["lines"]]
     assert logs.count("stage input started") == 1  # finished stages were not redone
+
+
+def test_server_restarts_do_not_use_up_a_jobs_retries(make_client, tiny_files):
+    client = make_client(runner_args={"delay": 0.3, "steps": 2})
+    jid = submit(client, tiny_files).json()["id"]
+    for _ in range(2):  # two restarts while the job runs: two of its starts, none of its crashes
+        deadline = time.monotonic() + 30
+        while client.get(f"/v1/jobs/{jid}").json()["status"] != "running":
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        time.sleep(0.2)
+        client.__exit__(None, None, None)
+        client = make_client(runner_args={"delay": 0.3, "steps": 2})
+    client.__exit__(None, None, None)
+    # three starts cut short by the server; then its process really crashes, every time: it still
+    # has its 3 tries
+    client = make_client(runner_args={"delay": 0.01, "steps": 1, "crash_at": "training"})
+    job = wait_for(client, jid)
+    assert job["status"] == "failed" and job["error"]["code"] == "worker_crashed"
+    assert job["crashes"] == 3 and job["attempts"] == 6
 
 
 def test_delete(make_client, tiny_files, tmp_path):

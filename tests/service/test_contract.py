@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 import textwrap
@@ -10,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from service.openapi import render
-from service.store import JobStore, Status
+from service.store import STAGES, STATUSES, JobStore, Status
 from sparis.engine.config import ABLATIONS, PROFILES
 from sparis.pipeline.options import (
     ABLATION_NAMES,
@@ -23,6 +24,23 @@ from sparis.pipeline.options import (
 )
 
 ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_openapi_describes_every_error_as_a_problem_with_its_codes():
+    doc = json.loads((ROOT / "openapi.json").read_text())
+    for path, methods in doc["paths"].items():
+        for method, op in methods.items():
+            errors = {int(k): v for k, v in op["responses"].items() if int(k) >= 400}
+            assert 500 in errors, (method, path)
+            for status, response in errors.items():
+                assert list(response["content"]) == ["application/problem+json"], (method, path, status)
+                assert response["description"].startswith("codes: "), (method, path, status)
+            if path.startswith("/v1/jobs"):
+                assert {401, 403, 404, 422} <= set(errors), (method, path)
+    assert "Problem" in doc["components"]["schemas"]
+    assert doc["components"]["schemas"]["Status"]["enum"] == list(STATUSES)
+    stage = doc["components"]["schemas"]["RestartRequest"]["properties"]["from_stage"]
+    assert stage["enum"] == [*STAGES, None]
 
 
 def test_openapi_json_is_current():
