@@ -16,6 +16,8 @@ from sparis.data.errors import DatasetError
 if TYPE_CHECKING:
     import trimesh
 
+    from sparis.data.dataset import Dataset, Frame
+
 
 def read_image(path: Path, max_pixels: int | None = None) -> np.ndarray:
     """Decode an image fully as ``(H, W, 3)`` uint8 RGB; truncated or corrupt files are a clear error."""
@@ -58,3 +60,30 @@ def load_mesh(path: Path) -> trimesh.Trimesh:
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise DatasetError("invalid_field", "no triangles in mesh", file=path)
     return mesh
+
+
+def read_frame_maps(dataset: Dataset, frame: Frame, width: int, height: int) -> dict[str, np.ndarray]:
+    """The frame's depth (metres), normal and mask maps, those it has, decoded and checked against the
+    image size: ``{"depth": (H, W), "normals": (H, W, 3), "mask": (H, W) uint8}``."""
+    from sparis.data.errors import resolve_inside
+    from sparis.data.formats.normals import read_normal_png
+
+    readers = {
+        "depth": lambda p: read_depth(p, dataset.depth_scale),
+        "normals": read_normal_png,
+        "mask": lambda p: (read_image(p)[..., 0] > 0).astype(np.uint8),
+    }
+    out = {}
+    for kind, reader in readers.items():
+        rel = getattr(frame, "normal" if kind == "normals" else kind)
+        if rel is None:
+            continue
+        arr = reader(resolve_inside(dataset.root, rel, file=dataset.root, field=f"{frame.name}.{kind}"))
+        if arr.shape[:2] != (height, width):
+            raise DatasetError(
+                "image_size_mismatch",
+                f"{kind} map is {arr.shape[1]}x{arr.shape[0]}, image is {width}x{height}",
+                file=dataset.root / rel,
+            )
+        out[kind] = arr
+    return out

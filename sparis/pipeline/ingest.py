@@ -10,8 +10,7 @@ import numpy as np
 from sparis.data.bundle import Bundle
 from sparis.data.dataset import Dataset, Frame
 from sparis.data.errors import DatasetError, resolve_inside
-from sparis.data.formats.normals import read_normal_png
-from sparis.data.readers import load_mesh, read_depth, read_image
+from sparis.data.readers import load_mesh, read_frame_maps, read_image
 
 
 def _undistort_maps(frame: Frame) -> tuple[np.ndarray, np.ndarray] | None:
@@ -40,21 +39,7 @@ def run_input(
                     file=dataset.root / f.image,
                 )
             out.image(i, img if maps is None else cv2.remap(img, *maps, cv2.INTER_LINEAR))
-            for kind, reader in (
-                ("depth", lambda p: read_depth(p, dataset.depth_scale)),
-                ("normals", read_normal_png),
-                ("mask", lambda p: (read_image(p)[..., 0] > 0).astype(np.uint8)),
-            ):
-                rel = getattr(f, "normal" if kind == "normals" else kind)
-                if rel is None:
-                    continue
-                arr = reader(resolve_inside(dataset.root, rel, file=dataset.root, field=f"{f.name}.{kind}"))
-                if arr.shape[:2] != (h, w):
-                    raise DatasetError(
-                        "image_size_mismatch",
-                        f"{kind} map is {arr.shape[1]}x{arr.shape[0]}, image is {w}x{h}",
-                        file=dataset.root / rel,
-                    )
+            for kind, arr in read_frame_maps(dataset, f, w, h).items():
                 extras[kind].append(arr if maps is None else cv2.remap(arr, *maps, cv2.INTER_NEAREST))
         for kind, arrays in extras.items():
             # An extra is kept only when every view has it, so per-view indexing stays simple.

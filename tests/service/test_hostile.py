@@ -6,131 +6,22 @@ from __future__ import annotations
 import errno
 import io
 import json
-import struct
-import tarfile
 import tempfile
 import time
-import zipfile
 from pathlib import Path
 
 import pytest
 
 from service import uploads
+from tests.service.bad_inputs import CORPUS
 from tests.service.conftest import multipart
 
 PROBLEM = "application/problem+json"
 
 
-def _zip(files, prefix="room/", method=zipfile.ZIP_DEFLATED) -> bytes:
-    buf = io.BytesIO()
-    with zipfile.ZipFile(buf, "w", compression=method) as zf:
-        for name, data in files:
-            zf.writestr(prefix + name, data)
-    return buf.getvalue()
-
-
-def _tgz(files) -> bytes:
-    buf = io.BytesIO()
-    with tarfile.open(fileobj=buf, mode="w:gz") as tf:
-        for name, data in files:
-            info = tarfile.TarInfo(name)
-            info.size = len(data)
-            tf.addfile(info, io.BytesIO(data))
-    return buf.getvalue()
-
-
-def _corrupt_member(files) -> bytes:
-    """A zip whose last member's deflate stream is garbage (zlib error or bad CRC on read)."""
-    data = bytearray(_zip([*files, ("notes.txt", b"n" * 5000 + bytes(range(256)) * 40)]))
-    start = data.rfind(b"PK\x03\x04")
-    name_len, extra_len = struct.unpack("<HH", data[start + 26 : start + 30])
-    body = start + 30 + name_len + extra_len
-    data[body + 2 : body + 40] = b"\xff" * 38
-    return bytes(data)
-
-
-def _lying_sizes(files) -> bytes:
-    """A zip whose member declares 1,000 bytes but holds 10 MB (sizes patched in both headers)."""
-    data = bytearray(_zip([*files, ("pad.bin", b"\0" * 10_000_000)]))
-    local = data.rfind(b"PK\x03\x04")
-    data[local + 22 : local + 26] = struct.pack("<I", 1000)
-    central = data.rfind(b"PK\x01\x02")
-    data[central + 24 : central + 28] = struct.pack("<I", 1000)
-    return bytes(data)
-
-
-def _archive(name, data):
-    return {"files": [("archive", (name, data, "application/octet-stream"))]}
-
-
-def _files(files):
-    return {"files": multipart(files)}
-
-
-CASES = [
-    "zip member corrupt",
-    "zip sizes lie (CRC)",
-    "tar.gz truncated",
-    "tar.gz cut in half",
-    "component of 250 chars",
-    "component of 200 x é",
-    "archive component too long",
-    "file and folder (files)",
-    "file and folder (archive)",
-    "zip bomb",
-    "deep JSON options",
-    "deep JSON body",
-]
-
-
-def cases(tiny):
-    """id -> (request keyword arguments, status, code) of every hostile one-shot submission."""
-    deep = "[" * 100_000 + "]" * 100_000
-    rows = [
-        ("zip member corrupt", _archive("room.zip", _corrupt_member(tiny)), 400, "invalid_archive"),
-        ("zip sizes lie (CRC)", _archive("room.zip", _lying_sizes(tiny)), 400, "invalid_archive"),
-        ("tar.gz truncated", _archive("room.tar.gz", _tgz(tiny)[:-200]), 400, "invalid_archive"),
-        (
-            "tar.gz cut in half",
-            _archive("room.tgz", _tgz(tiny)[: len(_tgz(tiny)) // 2]),
-            400,
-            "invalid_archive",
-        ),
-        (
-            "component of 250 chars",
-            _files([*tiny, ("images/" + "a" * 250 + ".png", b"x")]),
-            400,
-            "invalid_path",
-        ),
-        ("component of 200 x é", _files([*tiny, ("images/" + "é" * 200, b"x")]), 400, "invalid_path"),
-        (
-            "archive component too long",
-            _archive("r.zip", _zip([*tiny, ("b" * 240, b"x")])),
-            400,
-            "invalid_path",
-        ),
-        ("file and folder (files)", _files([*tiny, ("images", b"x")]), 400, "path_conflict"),
-        (
-            "file and folder (archive)",
-            _archive("r.zip", _zip([*tiny, ("images", b"x")])),
-            400,
-            "path_conflict",
-        ),
-        ("zip bomb", _archive("r.zip", _zip([*tiny, ("pad.bin", b"\0" * 20_000_000)])), 413, "archive_bomb"),
-        ("deep JSON options", {**_files(tiny), "data": {"options": deep}}, 422, "invalid_options"),
-        (
-            "deep JSON body",
-            {"content": deep.encode(), "headers": {"content-type": "application/json"}},
-            422,
-            "invalid_request",
-        ),
-    ]
-    return {name: rest for name, *rest in rows}
-
-
 @pytest.fixture(scope="module")
 def corpus(tiny_files):
-    return cases(tiny_files)
+    return {name: (build(tiny_files), status, code) for name, build, status, code in CORPUS}
 
 
 def _problem(response, status, code):
@@ -146,9 +37,8 @@ def _nothing_kept(client, data_dir):
     assert not jobs.exists() or not any(jobs.iterdir()), sorted(p.name for p in jobs.rglob("*"))[:10]
 
 
-@pytest.mark.parametrize("name", CASES)
+@pytest.mark.parametrize("name", [row[0] for row in CORPUS])
 def test_hostile_submission_is_refused_and_leaves_nothing(make_client, corpus, tmp_path, name):
-    assert set(corpus) == set(CASES)
     request, status, code = corpus[name]
     client = make_client()
     _problem(client.post("/v1/jobs", **request), status, code)

@@ -13,18 +13,22 @@ from sparis.data.errors import DatasetError
 FILENAME = "sparis.json"
 FORMAT = "sparis-dataset"
 VERSION = 1
+#: header fields with the one value this version reads (written by :func:`write_native`)
+HEADER = {
+    "version": VERSION,
+    "units": "metres",
+    "camera_axes": "opencv",
+    "pose": "camera_to_world",
+    "pixel_centre": 0.0,
+    "depth": "z",
+}
 
 
 def write_native(dataset: Dataset) -> Path:
     """Write ``dataset.root / sparis.json`` describing frames already saved under the root."""
     doc = {
         "format": FORMAT,
-        "version": VERSION,
-        "units": "metres",
-        "camera_axes": "opencv",
-        "pose": "camera_to_world",
-        "pixel_centre": 0.0,
-        "depth": "z",
+        **HEADER,
         "frames": [
             {
                 "name": f.name,
@@ -79,6 +83,15 @@ def read_native(root: Path) -> Dataset:
     doc = load_json(path)
     if doc.get("format") != FORMAT:
         raise DatasetError("invalid_field", f"must be {FORMAT!r}", file=path, field="format")
+    # conventions this reader assumes: any other value would be misread, so it is refused
+    for key, value in HEADER.items():
+        if key in doc and doc[key] != value:
+            raise DatasetError(
+                "invalid_field",
+                f"must be {value!r} (docs/formats.md), got {doc[key]!r}",
+                file=path,
+                field=key,
+            )
     frames = []
     for i, f in enumerate(frame_entries(doc, path)):
         where = f"frames[{i}]"

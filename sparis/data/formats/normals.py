@@ -7,6 +7,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from sparis.data.errors import DatasetError
+
 _MAX = 65535.0
 
 
@@ -21,6 +23,6 @@ def read_normal_png(path: Path) -> np.ndarray:
     """Read a normal map written by :func:`write_normal_png` -> ``(H, W, 3)`` float32, renormalised."""
     raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
     if raw is None or raw.ndim != 3 or raw.dtype != np.uint16:
-        raise ValueError(f"{path}: not a 16-bit RGB normal map")
+        raise DatasetError("unreadable_image", "not a 16-bit RGB normal map (docs/formats.md)", file=path)
     n = raw[..., ::-1].astype(np.float32) / _MAX * 2.0 - 1.0
     return n / np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-8)
