@@ -3,6 +3,11 @@ and a 200 MB upload's throughput on loopback. Prints one JSON document. Uses ``w
 when it is installed (``apt install wrk``), else a Python load generator that is itself the bottleneck.
 
     python -m benchmarks.service [--clients 50] [--requests 40] [--upload-mb 200] [--runs 3]
+    python -m benchmarks.service --abuse [--seconds 30]
+
+``--abuse``: 4 clients send oversized (chunked JSON and multipart bodies of 300 MiB, a lying
+Content-Length), slow (a body at a few KB/s) and chunked bodies for ``--seconds`` while one normal client
+polls ``GET /v1/jobs/{id}``; prints the API process's peak RSS and that client's latency.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -103,14 +109,151 @@ def _upload(client: Client, blob_path: Path, size: int) -> float:
     return size / seconds / 1e6
 
 
+def _rss_mb(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return 0.0
+
+
+class _Answer:
+    def __init__(self, status_code: int):
+        self.status_code = status_code
+
+
+def _lying(url: str, size: int) -> _Answer:
+    """A JSON body of ``size`` bytes declared as 10 (an HTTP client refuses to send that: a raw socket)."""
+    host, port = url.removeprefix("http://").split(":")
+    with socket.create_connection((host, int(port)), timeout=30) as sock:
+        head = f"POST /v1/jobs HTTP/1.1\r\nHost: {host}\r\nContent-Type: application/json\r\n"
+        sock.sendall(head.encode() + b"Content-Length: 10\r\nConnection: close\r\n\r\n")
+        try:
+            sock.sendall(b"{" + b" " * size + b"}")
+        except OSError:
+            pass  # the server answered and closed after the 10 bytes it was told of
+        reply = sock.recv(64).split(b" ")
+    return _Answer(int(reply[1]) if len(reply) > 1 and reply[1].isdigit() else 0)
+
+
+def _abusers(url: str, stop: threading.Event) -> list[threading.Thread]:
+    """Four clients that send what a careless or hostile one does, until ``stop``; answers are counted."""
+    mib = 1 << 20
+
+    def body(total: int, piece: int = mib, pause: float = 0.0):
+        sent = 0
+        while sent < total and not stop.is_set():
+            yield b" " * piece
+            sent += piece
+            if pause:
+                time.sleep(pause)
+
+    def multipart(total: int):
+        yield b'--x\r\nContent-Disposition: form-data; name="files"; filename="big.png"\r\n\r\n'
+        yield from body(total)
+        yield b"\r\n--x--\r\n"
+
+    json_kind = {"content-type": "application/json"}
+    senders = {
+        "chunked JSON of 300 MiB": lambda h: h.post("/v1/jobs", content=body(300 * mib), headers=json_kind),
+        "chunked multipart of 300 MiB": lambda h: h.post(
+            "/v1/jobs",
+            content=multipart(300 * mib),
+            headers={"content-type": "multipart/form-data; boundary=x"},
+        ),
+        "lying Content-Length": lambda h: _lying(url, 8 * mib),
+        "slow body (4 KB/s)": lambda h: h.post(
+            "/v1/jobs", content=body(64 * mib, 4096, 1.0), headers=json_kind
+        ),
+    }
+    answers: dict[str, dict[int, int]] = {name: {} for name in senders}
+
+    def run(name: str) -> None:
+        with httpx.Client(base_url=url, timeout=120) as http:
+            while not stop.is_set():
+                try:
+                    status = senders[name](http).status_code
+                except (httpx.HTTPError, OSError):
+                    status = 0  # the server closed the connection mid-body
+                answers[name][status] = answers[name].get(status, 0) + 1
+
+    threads = [threading.Thread(target=run, args=(n,), daemon=True) for n in senders]
+    for t in threads:
+        t.answers = answers  # type: ignore[attr-defined]
+    return threads
+
+
+def abuse(seconds: int) -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        root = Path(tmp)
+        write_toy_dataset(make_tiny(), root / "tiny")
+        port = _port()
+        url = f"http://127.0.0.1:{port}"
+        cmd = [sys.executable, "-m", "sparis.cli", "serve", "--port", str(port), "--data", str(root / "data")]
+        with open(root / "server.log", "wb") as log:
+            server = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ))
+        try:
+            with Client(url, retries=8) as client:
+                client.health()
+                job = client.submit(root / "tiny", options={"profile": "smoke", "iterations": 100000})
+                idle_mb = _rss_mb(server.pid)
+                stop = threading.Event()
+                threads = _abusers(url, stop)
+                peak = [idle_mb]
+
+                def sample() -> None:
+                    while not stop.is_set():
+                        peak.append(_rss_mb(server.pid))
+                        time.sleep(0.05)
+
+                sampler = threading.Thread(target=sample, daemon=True)
+                for t in [*threads, sampler]:
+                    t.start()
+                latency = []
+                end = time.monotonic() + seconds
+                with httpx.Client(base_url=url, timeout=30) as http:
+                    while time.monotonic() < end:
+                        start = time.perf_counter()
+                        assert http.get(f"/v1/jobs/{job.id}").status_code == 200
+                        latency.append(time.perf_counter() - start)
+                        time.sleep(0.02)
+                stop.set()
+                for t in threads:
+                    t.join(130)
+                after_mb = _rss_mb(server.pid)
+                job.cancel()
+        finally:
+            server.send_signal(signal.SIGTERM)
+            server.wait(60)
+    answers = threads[0].answers  # type: ignore[attr-defined]
+    return {
+        "benchmark": "service --abuse",
+        "machine": machine(),
+        "seconds": seconds,
+        "abusers": {name: {str(k): v for k, v in sorted(codes.items())} for name, codes in answers.items()},
+        "api_rss_mb": {"idle": round(idle_mb, 1), "peak": round(max(peak), 1), "after": round(after_mb, 1)},
+        "target_peak_rss_mb": 300,
+        "status_latency": {
+            "requests": len(latency),
+            "p50_ms": round(1000 * _pct(latency, 0.5), 2),
+            "p99_ms": round(1000 * _pct(latency, 0.99), 2),
+            "max_ms": round(1000 * max(latency), 2),
+            "target_p99_ms": 100,
+        },
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--abuse", action="store_true", help="peak API RSS under oversized, slow, chunked bodies")
     p.add_argument("--clients", type=int, default=50)
     p.add_argument("--requests", type=int, default=40, help="requests per client (without wrk)")
     p.add_argument("--seconds", type=int, default=10, help="seconds per run (with wrk)")
     p.add_argument("--upload-mb", type=int, default=200)
     p.add_argument("--runs", type=int, default=3)
     args = p.parse_args(argv)
+    if args.abuse:
+        print(json.dumps(abuse(args.seconds), indent=1))
+        return 0
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         write_toy_dataset(make_tiny(), root / "tiny")
