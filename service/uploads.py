@@ -320,7 +320,7 @@ def validate_dataset(input_dir: Path, settings: Settings) -> dict:
     """Check a committed dataset as the pipeline will read it; 4xx with the file and field, or a summary."""
     from sparis.data.errors import DatasetError, resolve_inside
     from sparis.data.importers import detect_format, image_size, load_dataset
-    from sparis.data.readers import load_mesh, read_frame_maps, read_image
+    from sparis.data.readers import check_frame_maps, load_mesh, read_image
 
     def problem(err: DatasetError, status: int = 422) -> ApiError:
         return ApiError(
@@ -348,7 +348,7 @@ def validate_dataset(input_dir: Path, settings: Settings) -> dict:
         load_dataset(input_dir, format=name, check_images=True)
         for frame in dataset.frames:  # decoded as the pipeline will: corrupt files fail here, not later
             read_image(dataset.root / frame.image, max_pixels=settings.max_pixels)
-            read_frame_maps(dataset, frame, frame.width, frame.height)
+            check_frame_maps(dataset, frame, frame.width, frame.height)
         if dataset.gt_mesh:
             load_mesh(resolve_inside(dataset.root, dataset.gt_mesh, file=dataset.root, field="gt_mesh"))
     except DatasetError as err:

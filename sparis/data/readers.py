@@ -87,3 +87,38 @@ def read_frame_maps(dataset: Dataset, frame: Frame, width: int, height: int) -> 
             )
         out[kind] = arr
     return out
+
+
+def check_frame_maps(dataset: Dataset, frame: Frame, width: int, height: int) -> None:
+    """What :func:`read_frame_maps` would refuse, without decoding into OpenCV (the service's API process
+    stays free of it): each map file readable (``.npy`` header, or an image PIL can decode) at the
+    image's size, else :class:`DatasetError` naming the file."""
+    from sparis.data.errors import resolve_inside
+
+    for kind in ("depth", "normal", "mask"):
+        rel = getattr(frame, kind)
+        if rel is None:
+            continue
+        path = resolve_inside(dataset.root, rel, file=dataset.root, field=f"{frame.name}.{kind}")
+        if path.suffix == ".npy":
+            try:
+                shape = np.load(path, mmap_mode="r").shape
+            except (ValueError, OSError) as err:
+                raise DatasetError("invalid_field", f"not a readable .npy ({err})", file=path) from None
+        else:
+            try:
+                with PILImage.open(path) as im:
+                    im.load()
+                    shape = (im.height, im.width)
+            except FileNotFoundError:
+                raise DatasetError("missing_file", "file not found", file=path) from None
+            except (OSError, PILImage.DecompressionBombError, ValueError, SyntaxError) as err:
+                raise DatasetError(
+                    "unreadable_image", f"cannot decode {kind} map ({err})", file=path
+                ) from None
+        if tuple(shape[:2]) != (height, width):
+            raise DatasetError(
+                "image_size_mismatch",
+                f"{kind} map is {shape[1]}x{shape[0]}, image is {width}x{height}",
+                file=path,
+            )
