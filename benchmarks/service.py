@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
 import hashlib
 import json
 import os
@@ -27,6 +28,7 @@ import sys
 import tempfile
 import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
@@ -135,8 +137,9 @@ def _lying(url: str, size: int) -> _Answer:
     return _Answer(int(reply[1]) if len(reply) > 1 and reply[1].isdigit() else 0)
 
 
-def _abusers(url: str, stop: threading.Event) -> list[threading.Thread]:
-    """Four clients that send what a careless or hostile one does, until ``stop``; answers are counted."""
+def _abusers(url: str, stop: threading.Event) -> tuple[list[threading.Thread], dict[str, dict[int, int]]]:
+    """Four clients that send what a careless or hostile one does, until ``stop``, and the count of
+    each one's answers by status (0: the connection was closed)."""
     mib = 1 << 20
 
     def body(total: int, piece: int = mib, pause: float = 0.0):
@@ -176,28 +179,34 @@ def _abusers(url: str, stop: threading.Event) -> list[threading.Thread]:
                     status = 0  # the server closed the connection mid-body
                 answers[name][status] = answers[name].get(status, 0) + 1
 
-    threads = [threading.Thread(target=run, args=(n,), daemon=True) for n in senders]
-    for t in threads:
-        t.answers = answers  # type: ignore[attr-defined]
-    return threads
+    return [threading.Thread(target=run, args=(n,), daemon=True) for n in senders], answers
+
+
+@contextlib.contextmanager
+def _serving(root: Path) -> Iterator[tuple[subprocess.Popen, str]]:
+    """The tiny scene in ``root / "tiny"`` and a ``sparis serve`` on a free port (stopped after)."""
+    write_toy_dataset(make_tiny(), root / "tiny")
+    port = _port()
+    cmd = [sys.executable, "-m", "sparis.cli", "serve", "--port", str(port), "--data", str(root / "data")]
+    with open(root / "server.log", "wb") as log:
+        server = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ))
+    try:
+        yield server, f"http://127.0.0.1:{port}"
+    finally:
+        server.send_signal(signal.SIGTERM)
+        server.wait(60)
 
 
 def abuse(seconds: int) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
-        write_toy_dataset(make_tiny(), root / "tiny")
-        port = _port()
-        url = f"http://127.0.0.1:{port}"
-        cmd = [sys.executable, "-m", "sparis.cli", "serve", "--port", str(port), "--data", str(root / "data")]
-        with open(root / "server.log", "wb") as log:
-            server = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ))
-        try:
+        with _serving(root) as (server, url):
             with Client(url, retries=8) as client:
                 client.health()
                 job = client.submit(root / "tiny", options={"profile": "smoke", "iterations": 100000})
                 idle_mb = _rss_mb(server.pid)
                 stop = threading.Event()
-                threads = _abusers(url, stop)
+                threads, answers = _abusers(url, stop)
                 peak = [idle_mb]
 
                 def sample() -> None:
@@ -221,10 +230,6 @@ def abuse(seconds: int) -> dict:
                     t.join(130)
                 after_mb = _rss_mb(server.pid)
                 job.cancel()
-        finally:
-            server.send_signal(signal.SIGTERM)
-            server.wait(60)
-    answers = threads[0].answers  # type: ignore[attr-defined]
     return {
         "benchmark": "service --abuse",
         "machine": machine(),
@@ -256,13 +261,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
-        write_toy_dataset(make_tiny(), root / "tiny")
-        port, url = _port(), ""
-        url = f"http://127.0.0.1:{port}"
-        cmd = [sys.executable, "-m", "sparis.cli", "serve", "--port", str(port), "--data", str(root / "data")]
-        with open(root / "server.log", "wb") as log:
-            server = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ))
-        try:
+        with _serving(root) as (_server, url):
             with Client(url, retries=8) as client:
                 client.health()
                 # a job that trains for the whole measurement
@@ -292,9 +291,6 @@ def main(argv: list[str] | None = None) -> int:
                 rates = [_upload(client, blob, args.upload_mb * 1_000_000) for _ in range(args.runs)]
                 still = job.refresh()
                 job.cancel()
-        finally:
-            server.send_signal(signal.SIGTERM)
-            server.wait(60)
     doc = {
         "benchmark": "service",
         "machine": machine(),
