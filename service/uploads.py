@@ -245,12 +245,12 @@ def extract_archive(archive: Path, dest: Path, settings: Settings) -> list[tuple
     written: at most ``max_archive_ratio`` times the archive's size in all, and a zip member at most
     that times its compressed size (zip bombs; the headers' sizes may lie). A single top-level folder is
     stripped. Returns (name, size, sha256) per file."""
-    entries = []
+    entries, safe = [], []
     total = 0
     for name, size, _packed, regular, _ in _members(archive):
         if not regular:
             continue
-        safe_name(name.rstrip("/"), field="archive")
+        safe.append(safe_name(name.rstrip("/"), field="archive"))
         total += size
         if total > settings.max_upload_bytes:
             raise ApiError(
@@ -261,7 +261,7 @@ def extract_archive(archive: Path, dest: Path, settings: Settings) -> list[tuple
         raise ApiError(400, "invalid_archive", "archive holds no files", field="archive")
     if len(entries) > 20 * settings.max_images + 100:
         raise ApiError(413, "too_many_files", f"archive holds {len(entries)} files", field="archive")
-    path_conflicts([safe_name(n, field="archive") for n in entries], field="archive")
+    path_conflicts(safe, field="archive")
     tops = {PurePosixPath(n).parts[0] for n in entries}
     strip = len(tops) == 1 and all(len(PurePosixPath(n).parts) > 1 for n in entries)
     written = []
