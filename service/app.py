@@ -14,7 +14,7 @@ from fastapi import FastAPI
 
 from service import __version__, errors
 from service.routes import jobs, system
-from service.schemas import Problem
+from service.schemas import CreateRequest, Problem
 from service.settings import Settings
 from service.storage import StorageError
 from service.store import JobStore
@@ -90,6 +90,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         version=__version__,
         summary="Sparse-view indoor surface reconstruction as a job service",
         lifespan=lifespan,
+        # operationId = the route function's name: short, stable, and what the links refer to
+        generate_unique_id_function=lambda route: route.name,
     )
     app.state.settings = settings
     app.state.store = store
@@ -98,11 +100,19 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     errors.install(app)
     app.include_router(system.router)
     app.include_router(jobs.router)
+    app.state.api_routes = [*system.router.routes, *jobs.router.routes]
     document = app.openapi
 
     def openapi() -> dict:  # the error bodies' schema, which the routes' responses refer to
         schema = document()
-        schema["components"]["schemas"]["Problem"] = Problem.model_json_schema()
+        from sparis.pipeline.options import json_schema
+
+        components = schema["components"]["schemas"]
+        components["Problem"] = Problem.model_json_schema()
+        # the create route parses its body itself (JSON or multipart), so FastAPI omits these
+        components["JobOptions"] = json_schema()
+        components["CreateRequest"] = CreateRequest.model_json_schema()
+        components["CreateRequest"]["properties"]["options"] = {"$ref": "#/components/schemas/JobOptions"}
         return schema
 
     app.openapi = openapi  # type: ignore[method-assign]

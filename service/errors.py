@@ -9,6 +9,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 log = logging.getLogger("sparis.service")
 PROBLEM = "application/problem+json"
@@ -58,12 +59,24 @@ def install(app: FastAPI) -> None:
     async def _http(request: Request, err: StarletteHTTPException) -> JSONResponse:
         codes = {404: "not_found", 405: "method_not_allowed", 401: "unauthorized"}
         code = codes.get(err.status_code, "http_error")
-        return _response(ApiError(err.status_code, code, str(err.detail)))
+        response = _response(ApiError(err.status_code, code, str(err.detail)))
+        response.headers.update(err.headers or {})
+        if err.status_code == 405:  # Allow lists every route of the path, not the first one's (RFC 9110)
+            response.headers["Allow"] = ", ".join(_methods(request))
+        return response
 
     @app.exception_handler(Exception)
     async def _unexpected(request: Request, err: Exception) -> JSONResponse:
         log.exception("unexpected error on %s %s", request.method, request.url.path)
         return _response(ApiError(500, "internal_error", "internal error; the server log has the details"))
+
+
+def _methods(request: Request) -> list[str]:
+    methods: set[str] = set()
+    for route in request.app.state.api_routes:  # the routers' own routes (the app nests them)
+        if route.matches(request.scope)[0] != Match.NONE:
+            methods.update(getattr(route, "methods", None) or ())
+    return sorted(methods)
 
 
 #: The codes each error status carries (docs/service.md has the meanings), for the OpenAPI document.

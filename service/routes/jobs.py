@@ -43,6 +43,7 @@ _MULTIPART_DOC: dict[str, Any] = {
             "multipart/form-data": {
                 "schema": {
                     "type": "object",
+                    "additionalProperties": False,  # any other part is 422 unknown_part
                     "properties": {
                         "files": {
                             "type": "array",
@@ -55,7 +56,7 @@ _MULTIPART_DOC: dict[str, Any] = {
                             "description": ".zip or .tar of a dataset",
                         },
                         "options": {
-                            "type": "string",
+                            "$ref": "#/components/schemas/JobOptions",
                             "description": "JSON object of job options (GET /v1/options)",
                         },
                         "gt_mesh": {
@@ -64,10 +65,25 @@ _MULTIPART_DOC: dict[str, Any] = {
                             "description": "PLY/OBJ, input world frame",
                         },
                     },
-                }
+                },
+                "encoding": {"options": {"contentType": "application/json"}},
             },
             "application/json": {"schema": {"$ref": "#/components/schemas/CreateRequest"}},
-        }
+        },
+        "required": True,  # with no body (no content type) the answer is 415
+    }
+}
+
+
+#: where a created job's id goes next (OpenAPI links: clients and schemathesis's stateful run follow them)
+_NEXT = ["get_job", "list_files", "put_file", "commit", "cancel", "restart", "delete", "mesh", "metrics"]
+_NEXT += ["bundle", "logs", "events"]
+_CREATED_DOC: dict[int | str, dict[str, Any]] = {
+    201: {
+        "description": "the job (queued, or uploading when no files came)",
+        "links": {
+            name: {"operationId": name, "parameters": {"job_id": "$response.body#/id"}} for name in _NEXT
+        },
     }
 }
 
@@ -114,7 +130,7 @@ def _counting(receive: Any, limit: int) -> Any:
     status_code=201,
     response_model=Job,
     openapi_extra=_MULTIPART_DOC,
-    responses=responses(400, 413, 415, 429, 503, 507),
+    responses={**_CREATED_DOC, **responses(400, 413, 415, 429, 503, 507)},
 )
 async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONResponse:
     """Submit a job. Multipart with ``files`` or ``archive``: validated and queued at once (201, queued).
@@ -160,7 +176,9 @@ async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONRes
 def list_jobs(
     jobs: JobsDep,
     caller: Caller,
-    status: Annotated[str | None, Query(description="only jobs in this status")] = None,
+    status: Annotated[
+        str | None, Query(description="only jobs in this status", json_schema_extra={"enum": list(STATUSES)})
+    ] = None,
     limit: Annotated[int, Query(ge=1, le=500)] = 50,
     offset: Annotated[int, Query(ge=0, le=MAX_INT)] = 0,
 ) -> JobList:
@@ -185,7 +203,9 @@ async def put_file(
     jobs: JobsDep,
     job: OwnedJob,
     name: str,
-    content_sha256: Annotated[str | None, Header(description="sha256 hex of the body; checked")] = None,
+    content_sha256: Annotated[
+        str | None, Header(description="sha256 hex of the body; checked", pattern="^[0-9a-fA-F]{64}$")
+    ] = None,
 ) -> FileInfo:
     """Upload one dataset file (or ``gt_mesh.ply``/``.obj`` under the name ``_gt_mesh.ply``); idempotent:
     the same name again replaces it."""
@@ -211,7 +231,7 @@ def cancel(jobs: JobsDep, job: OwnedJob) -> Job:
     return job_view(jobs.cancel(job))
 
 
-@router.post("/{job_id}/restart", response_model=Job, responses=responses(409, 429))
+@router.post("/{job_id}/restart", response_model=Job, responses=responses(400, 409, 429))
 def restart(jobs: JobsDep, job: OwnedJob, body: RestartRequest | None = None) -> Job:
     """Queue a finished job again: it resumes from its last finished stage, or redoes ``from_stage`` on."""
     return job_view(jobs.restart(job, body.from_stage if body else None))

@@ -104,6 +104,23 @@ def describe() -> list[dict[str, Any]]:
     return rows
 
 
+def json_schema() -> dict[str, Any]:
+    """The options object as JSON Schema (the service's OpenAPI document): what :func:`parse_options`
+    accepts, beyond which a value is refused."""
+    properties: dict[str, Any] = {}
+    for row in describe():
+        one: dict[str, Any] = {"type": row["type"], "description": row["help"]}
+        if row["default"] is not None:
+            one["default"] = row["default"]
+        for key, name in (("choices", "enum"), ("minimum", "minimum"), ("maximum", "maximum")):
+            if row[key] is not None:
+                one[name] = row[key]
+        if row["pattern"] is not None:
+            one["pattern"] = row["pattern"]
+        properties[row["name"]] = {"anyOf": [one, {"type": "null"}]} if row["nullable"] else one
+    return {"type": "object", "properties": properties, "additionalProperties": False}
+
+
 def parse_options(values: dict[str, Any]) -> JobOptions:
     """Check user-given options (JSON-like) and build :class:`JobOptions`; raises :class:`OptionError`."""
     if not isinstance(values, dict):

@@ -376,6 +376,11 @@ def test_system_endpoints(client):
     assert options["stages"][0] == "input" and options["stages"][-1] == "metrics"
     problem(client.get("/v1/nothing"), 404, "not_found")
     problem(client.get("/v1/jobs/unknown"), 404, "job_not_found")
+    # a 405 lists every method of the path (its routes are one per method), as RFC 9110 asks
+    for path, allow in [("/v1/jobs/unknown", "DELETE, GET"), ("/v1/jobs", "GET, POST")]:
+        wrong = client.request("TRACE", path)
+        problem(wrong, 405, "method_not_allowed")
+        assert wrong.headers["allow"] == allow
 
 
 def test_retention_removes_old_jobs_and_abandoned_uploads(client, tiny_files):

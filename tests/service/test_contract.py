@@ -8,6 +8,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+import jsonschema
 import pytest
 
 from service.openapi import render
@@ -19,6 +20,7 @@ from sparis.pipeline.options import (
     JobOptions,
     OptionError,
     describe,
+    json_schema,
     parse_options,
     parse_pairs,
 )
@@ -121,6 +123,27 @@ def test_parse_options_refuses(values, code, field):
     with pytest.raises(OptionError) as err:
         parse_options(values)
     assert (err.value.code, err.value.field) == (code, field)
+
+
+@pytest.mark.parametrize(
+    "values",
+    [
+        *({"nope": 1}, {"views": 0}, {"views": True}, {"profile": None}, {"angular_filter": "yes"}),
+        *({"iterations": 10**12}, {"views": 100_000}, {"device": "banana"}, {"device": "cuda:999"}, []),
+    ],
+)
+def test_the_documented_options_schema_refuses_what_parse_options_refuses(values):
+    # the JSON Schema in the OpenAPI document is the same rules (cross-field ones excepted)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(values, json_schema())
+
+
+@pytest.mark.parametrize(
+    "values", [{}, {"views": 10, "profile": "smoke"}, {"device": "cuda:1", "sampling": None}]
+)
+def test_the_documented_options_schema_accepts_what_parse_options_accepts(values):
+    parse_options(values)
+    jsonschema.validate(values, json_schema())
 
 
 def test_parse_options_and_pairs():
