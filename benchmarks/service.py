@@ -17,6 +17,7 @@ import asyncio
 import contextlib
 import hashlib
 import json
+import multiprocessing
 import os
 import re
 import shutil
@@ -30,6 +31,7 @@ import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import httpx
 
@@ -137,7 +139,18 @@ def _lying(url: str, size: int) -> _Answer:
     return _Answer(int(reply[1]) if len(reply) > 1 and reply[1].isdigit() else 0)
 
 
-def _abusers(url: str, stop: threading.Event) -> tuple[list[threading.Thread], dict[str, dict[int, int]]]:
+def _abuse_process(url: str, stop: Any, out: Any) -> None:
+    """The four abusers in a process of their own (a client's threads would share the GIL with the
+    normal client being measured and slow it, not the server); their answer counts go to ``out``."""
+    threads, answers = _abusers(url, stop)
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    out.put(answers)
+
+
+def _abusers(url: str, stop: Any) -> tuple[list[threading.Thread], dict[str, dict[int, int]]]:
     """Four clients that send what a careless or hostile one does, until ``stop``, and the count of
     each one's answers by status (0: the connection was closed)."""
     mib = 1 << 20
@@ -205,8 +218,9 @@ def abuse(seconds: int) -> dict:
                 client.health()
                 job = client.submit(root / "tiny", options={"profile": "smoke", "iterations": 100000})
                 idle_mb = _rss_mb(server.pid)
-                stop = threading.Event()
-                threads, answers = _abusers(url, stop)
+                spawn = multiprocessing.get_context("spawn")
+                stop, out = spawn.Event(), spawn.Queue()
+                abusers = spawn.Process(target=_abuse_process, args=(url, stop, out), daemon=True)
                 peak = [idle_mb]
 
                 def sample() -> None:
@@ -215,8 +229,8 @@ def abuse(seconds: int) -> dict:
                         time.sleep(0.05)
 
                 sampler = threading.Thread(target=sample, daemon=True)
-                for t in [*threads, sampler]:
-                    t.start()
+                abusers.start()
+                sampler.start()
                 latency = []
                 end = time.monotonic() + seconds
                 with httpx.Client(base_url=url, timeout=30) as http:
@@ -226,8 +240,8 @@ def abuse(seconds: int) -> dict:
                         latency.append(time.perf_counter() - start)
                         time.sleep(0.02)
                 stop.set()
-                for t in threads:
-                    t.join(130)
+                answers = out.get(timeout=130)
+                abusers.join(10)
                 after_mb = _rss_mb(server.pid)
                 job.cancel()
     return {

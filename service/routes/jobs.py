@@ -125,6 +125,31 @@ def _counting(receive: Any, limit: int) -> Any:
     return wrapped
 
 
+def _boundary(content_type: str) -> bytes:
+    for param in content_type.split(";")[1:]:
+        key, _, value = param.strip().partition("=")
+        if key.lower() == "boundary":
+            return value.strip('"').encode("latin-1", "replace")
+    return b""
+
+
+class _Closed:
+    """Wraps an ASGI ``receive`` and notes whether a multipart body's closing delimiter went by
+    (``--BOUNDARY--``; the boundary never occurs inside a part, so seeing it means the body is whole)."""
+
+    def __init__(self, receive: Any, boundary: bytes):
+        self._receive, self._marker, self._tail = receive, b"--" + boundary + b"--", b""
+        self.seen = False
+
+    async def receive(self) -> Any:
+        message = await self._receive()
+        if not self.seen and message["type"] == "http.request":
+            window = self._tail + message.get("body", b"")
+            self.seen = self._marker in window
+            self._tail = window[-len(self._marker) :]
+        return message
+
+
 @router.post(
     "",
     status_code=201,
@@ -160,6 +185,9 @@ async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONRes
             415, "unsupported_media_type", "send multipart/form-data (files/archive/options) or JSON"
         )
     jobs.check_disk()
+    boundary = _boundary(request.headers.get("content-type", ""))
+    closed = _Closed(request.receive, boundary)
+    request = Request(request.scope, closed.receive)
     try:
         form = await request.form(max_files=20 * settings.max_images + 10, max_fields=100)
     except ApiError:
@@ -167,6 +195,8 @@ async def create_job(request: Request, caller: Caller, jobs: JobsDep) -> JSONRes
     except Exception as err:  # malformed multipart
         raise ApiError(400, "invalid_multipart", f"cannot parse the multipart body ({err})") from None
     try:
+        if not closed.seen:  # the parser takes a body cut short (a dropped upload) as a complete one
+            raise ApiError(400, "invalid_multipart", "the multipart body ends before its closing boundary")
         return _created(await jobs.submit(form, caller))
     finally:
         await form.close()

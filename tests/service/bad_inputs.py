@@ -12,6 +12,8 @@ import zipfile
 from collections.abc import Callable
 from typing import Any
 
+import httpx
+
 from tests.service.conftest import multipart
 
 Files = list[tuple[str, bytes]]
@@ -111,6 +113,14 @@ def _extra(*parts: tuple[str, bytes]) -> Callable[[Files], dict]:
 
 def _raw(content: bytes, kind: str) -> Callable[[Files], dict]:
     return lambda tiny: {"content": content, "headers": {"content-type": kind}}
+
+
+def _truncated(tiny: Files) -> dict:
+    """The tiny scene as one multipart body that stops in its last file, as a dropped upload does."""
+    request = httpx.Request("POST", "http://x/v1/jobs", files=multipart(tiny))
+    body = request.read()
+    cut = body.rfind(b"\r\n--") - 100  # inside the last part's data
+    return {"content": body[:cut], "headers": {"content-type": request.headers["content-type"]}}
 
 
 DEEP = "[" * 100_000 + "]" * 100_000
@@ -215,6 +225,7 @@ CORPUS: list[tuple[str, Callable[[Files], dict], int, str]] = [
     ("multipart part without a name", _raw(MP % b"", MULTIPART), 400, "invalid_multipart"),
     ("multipart garbage", _raw(b"garbage without a boundary", MULTIPART), 400, "invalid_multipart"),
     ("multipart without a boundary", _raw(b"abc", "multipart/form-data"), 400, "invalid_multipart"),
+    ("multipart cut short (no closing boundary)", _truncated, 400, "invalid_multipart"),
     (
         "gt_mesh of the wrong kind",
         lambda t: {"files": [*multipart(t), ("gt_mesh", ("gt.stl", b"solid", "x"))]},
