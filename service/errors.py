@@ -39,7 +39,12 @@ def not_found(what: str = "job") -> ApiError:
 
 
 def _response(err: ApiError) -> JSONResponse:
-    return JSONResponse(err.body(), status_code=err.status, media_type=PROBLEM)
+    response = JSONResponse(err.body(), status_code=err.status, media_type=PROBLEM)
+    if err.status == 413:
+        # the rest of the body is not wanted: without this the server would keep reading (and
+        # discarding) it to reuse the connection, up to all of a 300 MiB body it has refused
+        response.headers["Connection"] = "close"
+    return response
 
 
 def install(app: FastAPI) -> None:

@@ -119,7 +119,9 @@ class Jobs:
                 raise ApiError(422, "invalid_gt_mesh", "gt_mesh must be a .ply or .obj file", field="gt_mesh")
         if files or archives:
             self.check_queue()
-        job = self.store.create(options, caller.owner)
+        # store writes and big files go to a thread: an fsync behind a disk busy with an upload would
+        # stall the event loop, and every client's status poll with it
+        job = await run_in_threadpool(self.store.create, options, caller.owner)
         paths = self.paths(job.id)
         try:
             budget = self.settings.max_upload_bytes
@@ -128,12 +130,12 @@ class Jobs:
                     uploads.write_file, part.file, paths.input / name, budget, name
                 )
                 budget -= size
-                self.store.put_file(job.id, name, size, sha)
+                await run_in_threadpool(self.store.put_file, job.id, name, size, sha)
             if archives:
                 name = uploads.safe_name(archives[0].filename or "archive.zip", field="archive")
                 dest = paths.upload / Path(name).name
                 size, sha = await run_in_threadpool(uploads.write_file, archives[0].file, dest, budget, name)
-                self.store.put_file(job.id, f"archive:{Path(name).name}", size, sha)
+                await run_in_threadpool(self.store.put_file, job.id, f"archive:{Path(name).name}", size, sha)
                 await run_in_threadpool(self._extract, job.id, dest, paths.input)
             if isinstance(mesh, UploadFile):
                 dest = paths.root / f"gt_mesh{Path(mesh.filename or '').suffix.lower()}"
@@ -142,10 +144,13 @@ class Jobs:
                 job = await self.commit(job)
         except BaseException:
             # a one-shot submission that fails, whatever failed, leaves nothing behind
-            self.store.delete(job.id)
-            uploads.remove_tree(paths.root)
+            await run_in_threadpool(self._forget, job.id, paths.root)
             raise
         return job
+
+    def _forget(self, job_id: str, root: Path) -> None:
+        self.store.delete(job_id)
+        uploads.remove_tree(root)
 
     def _extract(self, job_id: str, archive: Path, dest: Path) -> None:
         for name, size, sha in uploads.extract_archive(archive, dest, self.settings):
@@ -196,16 +201,18 @@ class Jobs:
         gt = sorted(paths.root.glob("gt_mesh.*"))
         if gt:
             summary["gt_mesh"] = await run_in_threadpool(uploads.validate_mesh, gt[0])
-        summary["bytes"] = self.store.upload_bytes(job.id)
+        summary["bytes"] = await run_in_threadpool(self.store.upload_bytes, job.id)
         if self.files.remote:  # workers read the input from the object store
             try:
                 for part in ["input", *(g.name for g in gt)]:
                     await run_in_threadpool(self.files.push, job.id, part)
             except StorageError as err:
                 raise ApiError(503, "storage_unavailable", f"{err}; nothing was queued, try again") from None
-        if not self.store.queue(job.id, summary):
+        if not await run_in_threadpool(self.store.queue, job.id, summary):
             raise ApiError(409, "wrong_state", "job is no longer uploading")
-        self.store.log(job.id, f"queued: {summary['views']} views ({summary['format']})")
+        await run_in_threadpool(
+            self.store.log, job.id, f"queued: {summary['views']} views ({summary['format']})"
+        )
         self.executor.notify()
         return self.reload(job)
 

@@ -15,6 +15,8 @@ from collections.abc import AsyncIterator, Callable, Iterable
 from pathlib import Path, PurePosixPath
 from typing import IO, Any
 
+from starlette.concurrency import run_in_threadpool
+
 from service.errors import ApiError
 from service.settings import Settings
 
@@ -177,13 +179,19 @@ async def write_stream(
     admit: Callable[[int, str], bool] | None = None,
 ) -> tuple[int, str]:
     sink = Sink(dest, limit, name)
+    pending, held = [], 0
     try:
-        async for chunk in chunks:
-            sink.write(chunk)
+        async for chunk in chunks:  # written by a thread in pieces of CHUNK: the event loop never waits
+            pending.append(chunk)  # on the disk
+            held += len(chunk)
+            if held >= CHUNK:
+                await run_in_threadpool(sink.write, b"".join(pending))
+                pending, held = [], 0
+        await run_in_threadpool(sink.write, b"".join(pending))
     except BaseException:
         sink.abort()
         raise
-    return sink.finish(sha256, admit)
+    return await run_in_threadpool(sink.finish, sha256, admit)
 
 
 def write_file(

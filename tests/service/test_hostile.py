@@ -6,6 +6,7 @@ from __future__ import annotations
 import errno
 import io
 import json
+import socket
 import tempfile
 import time
 from pathlib import Path
@@ -175,6 +176,32 @@ def test_bodies_are_limited_by_the_bytes_that_arrive(make_client, tiny_files, tm
     assert client.post("/v1/jobs", files=multipart(tiny_files)).status_code == 201  # still serving
     # what the multipart parser spools lies in the data folder, not the system's /tmp
     assert Path(tempfile.gettempdir()) == tmp_path / "data" / "spool"
+
+
+def test_a_refused_body_is_not_read_to_its_end(server_factory):
+    # a 413 closes the connection: otherwise the server reads (and drops) the rest of the body to keep
+    # the connection, all 300 MiB of it, and every other client waits behind that work
+    server = server_factory(SPARIS_MAX_JSON_BYTES="100000")
+    with socket.create_connection(("127.0.0.1", server.port), timeout=10) as sock:
+        head = b"POST /v1/jobs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+        sock.sendall(head + b"Transfer-Encoding: chunked\r\n\r\n")
+        piece = b"%x\r\n%s\r\n" % (1 << 16, b" " * (1 << 16))
+        sock.sendall(piece * 4)  # 256 KiB: past the limit
+        reply = sock.recv(4096)
+        assert reply.startswith(b"HTTP/1.1 413") and b"connection: close" in reply.lower()
+        sock.settimeout(5)
+        closed = False
+        for _ in range(200):  # 12.5 MiB more at most
+            try:
+                sock.sendall(piece)
+                closed = sock.recv(4096, socket.MSG_DONTWAIT) == b""  # EOF
+            except BlockingIOError:  # open, nothing to read
+                continue
+            except OSError:  # reset by the server
+                closed = True
+            if closed:
+                break
+        assert closed
 
 
 def test_parallel_file_uploads_cannot_overrun_the_budget(server_factory):
