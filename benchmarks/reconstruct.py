@@ -22,6 +22,7 @@ import argparse
 import json
 import multiprocessing
 import resource
+import shutil
 import statistics
 import sys
 import tempfile
@@ -146,6 +147,8 @@ def _scene(job: dict, queue) -> None:
     _keep(job, "sparis", mesh)
     if job.get("keep"):
         (_keep_dir(job) / "views.json").write_text(json.dumps({"names": names, "scene": scene.name}))
+        # the whole output, bundle and checkpoint included: later stages can be rerun without training
+        shutil.copytree(root / "out", _keep_dir(job) / "out", dirs_exist_ok=True)
     row = {
         "scene": scene.name,
         "kind": job["kind"],
@@ -242,7 +245,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-baseline", action="store_true", help="skip the TSDF and COLMAP baselines")
     p.add_argument("--only", default=None, help="headline: only the scenes of this kind (realistic, cabinet)")
     p.add_argument("--views", type=int, default=None, help="headline: only the scenes with this many views")
-    p.add_argument("--keep", default=None, help="save every row's meshes and views under this folder")
+    p.add_argument("--keep", default=None, help="save every row's meshes, views and output under this folder")
     p.add_argument(
         "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"
     )
