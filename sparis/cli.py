@@ -12,7 +12,9 @@ from pathlib import Path
 
 import numpy as np
 
+from sparis import __version__
 from sparis.errors import SparisError
+from sparis.progress import Console
 
 
 class CliError(Exception):
@@ -147,9 +149,19 @@ def _cmd_priors(args: argparse.Namespace) -> int:
         poses=None if args.no_refine_poses else PoseRefineConfig(),
     )
     bundle = Bundle.open(args.bundle, mode="a")
-    run_matches(bundle, config, progress=_progress("matching") if args.progress else None)
-    run_poses(bundle, config)
-    summary = run_priors(bundle, config, Path(args.normal_model) if args.normal_model else None)
+    console = Console(quiet=args.quiet)
+    for step, run in [
+        ("matches", lambda: run_matches(bundle, config, progress=console.pairs("matches"))),
+        ("poses", lambda: run_poses(bundle, config)),
+        (
+            "priors",
+            lambda: run_priors(bundle, config, Path(args.normal_model) if args.normal_model else None),
+        ),
+    ]:
+        console.started(step)
+        start = time.perf_counter()
+        summary = run()
+        console.finished(step, time.perf_counter() - start)
     if args.export_points:
         export_prior_points(bundle, Path(args.export_points))
     stats: list[dict] = list(prior_info(bundle)["view_stats"])
@@ -271,28 +283,15 @@ def _cmd_reconstruct(args: argparse.Namespace) -> int:
         device=args.device,
     )
 
-    def report(stage: str, seconds: float, info: dict) -> None:
-        print(f"{stage:<9} done in {seconds:7.1f} s", file=sys.stderr, flush=True)
-
-    def progress(p) -> None:
-        if p.stage != "training" or p.iteration % 25 == 0 or p.iteration == p.total:
-            end = "\n" if p.iteration == p.total else ""
-            loss = f"  loss {p.losses['total']:.4f}" if "total" in p.losses else ""
-            phase = " (warm start)" if p.phase == "warm_start" else ""
-            print(
-                f"\r{p.stage:<9}{phase} {p.iteration}/{p.total}{loss}  eta {p.eta_s:5.0f} s",
-                end=end,
-                file=sys.stderr,
-                flush=True,
-            )
-
+    console = Console(quiet=args.quiet)
     metrics = reconstruct(
         Path(args.input),
         Path(args.output),
         options,
         gt_mesh=Path(args.gt_mesh) if args.gt_mesh else None,
-        report=report,
-        progress=progress,
+        report=lambda stage, seconds, info: console.finished(stage, seconds),
+        progress=console.pipeline_progress,
+        started=console.started,
     )
     print(json.dumps(metrics))
     return 0
@@ -341,23 +340,20 @@ def _cmd_mesh(args: argparse.Namespace) -> int:
     # the network's shape and the scene box are the training's: read its config, never retype it
     recon = stored_config(bundle, device=args.device)
     recon = dataclasses.replace(recon, mesh=dataclasses.replace(recon.mesh, resolution=args.resolution))
-    out = Path(args.output or Path(args.bundle).with_name(f"mesh.{args.format}"))
+    # beside the bundle, never over the pipeline's own mesh.ply: named by its resolution
+    default = Path(args.bundle).with_name(f"mesh-{args.resolution}.{args.format}")
+    out = Path(args.output).with_suffix(f".{args.format}") if args.output else default
+    if out.exists() and not args.overwrite:
+        raise CliError(f"{out} exists; --overwrite replaces it, --output names another file")
     mesh = extract_world_mesh(bundle, recon)
-    export_mesh(mesh, out.with_suffix(f".{args.format}"))
-    print(json.dumps({"output": str(out.with_suffix(f".{args.format}")), "faces": len(mesh.faces)}))
+    export_mesh(mesh, out)
+    print(json.dumps({"output": str(out), "faces": len(mesh.faces)}))
     return 0
-
-
-def _progress(stage: str):
-    def report(done: int, total: int) -> None:
-        end = "\n" if done == total else ""
-        print(f"\r{stage}: {done}/{total}", end=end, file=sys.stderr, flush=True)
-
-    return report
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sparis", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"sparis {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     toy = sub.add_parser(
         "toy", help="write a procedural toy room with exact ground truth as a dataset folder"
@@ -437,7 +433,7 @@ def build_parser() -> argparse.ArgumentParser:
     priors.add_argument("--export-points", default=None, help="write the prior points as PLY (world, metres)")
     priors.add_argument("--device", default="cpu", help="torch device for learned matchers")
     priors.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    priors.add_argument("--progress", action="store_true", help="show matching progress on stderr")
+    priors.add_argument("--quiet", action="store_true", help="no progress on stderr")
     priors.set_defaults(run=_cmd_priors)
 
     ev = sub.add_parser("evaluate", help="compare a predicted mesh with a GT mesh (JSON metrics)")
@@ -500,6 +496,7 @@ def build_parser() -> argparse.ArgumentParser:
     rec.add_argument("--no-angular-filter", action="store_true", help="ablation: source = most matches")
     rec.add_argument("--no-refine-poses", action="store_true", help="use the given poses as they are")
     rec.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
+    rec.add_argument("--quiet", action="store_true", help="no progress on stderr (the JSON still comes)")
     rec.set_defaults(run=_cmd_reconstruct)
 
     mesh = sub.add_parser("mesh", help="re-extract the mesh of a trained bundle")
@@ -508,7 +505,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--resolution", type=_positive("--resolution", 8), default=512, help="marching-cubes cells"
     )
     mesh.add_argument("--format", choices=["ply", "obj", "glb"], default="ply", help="mesh file format")
-    mesh.add_argument("--output", default=None, help="mesh file (default: beside the bundle)")
+    mesh.add_argument(
+        "--output", default=None, help="mesh file (default: mesh-RESOLUTION.FORMAT beside the bundle)"
+    )
+    mesh.add_argument("--overwrite", action="store_true", help="replace the output file if it exists")
     mesh.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
     mesh.set_defaults(run=_cmd_mesh)
 

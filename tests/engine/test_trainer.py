@@ -218,7 +218,13 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
         "cpu",
     ]
     assert main(args) == 0
-    metrics = json.loads(capsys.readouterr().out)
+    captured = capsys.readouterr()
+    metrics = json.loads(captured.out)
+    # progress off a terminal: plain lines, each stage started and done, training counted to its end
+    log = captured.err.splitlines()
+    assert "\r" not in captured.err
+    assert "training: started" in log and "training: 40/40" in [" ".join(x.split()[:2]) for x in log]
+    assert sum(": done in " in line for line in log) == len(NAMES)  # every stage
     assert {"fscore", "accuracy", "completeness", "mesh", "seconds", "rendering"} <= set(metrics)
     # every input view trained (no sampling): the PSNR is a training-view one, and says so
     rendering = metrics["rendering"]
@@ -238,7 +244,13 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
         # the smoke network, read from the bundle: no --profile to retype
         main(["mesh", str(out / "scene.zarr"), "--resolution", "32", "--format", "obj"]) == 0
     )
-    assert (out / "mesh.obj").exists()
+    assert (out / "mesh-32.obj").exists()
+    # never over the pipeline's mesh.ply, nor over an earlier file unless asked
+    before = (out / "mesh.ply").read_bytes()
+    assert main(["mesh", str(out / "scene.zarr"), "--resolution", "32", "--format", "obj"]) == 2
+    assert "mesh-32.obj exists" in capsys.readouterr().err
+    assert main(["mesh", str(out / "scene.zarr"), "--resolution", "32", "--format", "ply"]) == 0
+    assert (out / "mesh.ply").read_bytes() == before and (out / "mesh-32.ply").exists()
 
 
 def test_rendered_metrics_use_the_views_sampling_left_out(tiny_dataset, tmp_path):
