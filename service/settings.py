@@ -88,3 +88,19 @@ class Settings(BaseSettings):
 
     def resolved_database_url(self) -> str:
         return self.database_url or f"sqlite:///{(self.data_dir / 'jobs.db').resolve()}"
+
+
+def describe_settings() -> str:
+    """Every setting as ``SPARIS_NAME (default): description`` lines (``sparis serve --help``)."""
+    lines = []
+    for name, field in Settings.model_fields.items():
+        default = field.get_default(call_default_factory=True)
+        shown = (
+            "unset"
+            if default in (None, [], {})
+            else str(default)
+            if isinstance(default, Path)
+            else repr(default)
+        )
+        lines.append(f"  SPARIS_{name.upper():<24} {field.description} (default: {shown})")
+    return "\n".join(lines)

@@ -351,6 +351,22 @@ def _cmd_mesh(args: argparse.Namespace) -> int:
     return 0
 
 
+def _list_settings(parser: argparse.ArgumentParser) -> None:
+    """``--help`` ends with every service setting, read only when help is asked for (pydantic-settings
+    costs every other command 0.4 s at import)."""
+    plain = parser.format_help
+
+    def with_settings() -> str:
+        try:
+            from service.settings import describe_settings
+        except ImportError:  # the service's extras are not installed
+            return plain() + "\nsettings: install sparis[service] to run the service\n"
+        head = "every setting, as an environment variable (or in .env; the flags above win):"
+        return f"{plain()}\n{head}\n{describe_settings()}\n"
+
+    parser.format_help = with_settings  # type: ignore[method-assign]
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sparis", description=__doc__)
     parser.add_argument("--version", action="version", version=f"sparis {__version__}")
@@ -517,7 +533,11 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("--json", action="store_true", help="print JSON")
     info.set_defaults(run=_cmd_info)
 
-    serve = sub.add_parser("serve", help="run the job service (REST API; settings also from SPARIS_* env)")
+    serve = sub.add_parser(
+        "serve",
+        help="run the job service (REST API; settings also from SPARIS_* env)",
+    )
+    _list_settings(serve)
     serve.add_argument("--host", default=None, help="address to listen on (127.0.0.1)")
     serve.add_argument("--port", type=_positive("--port", 1), default=None, help="port (8000)")
     serve.add_argument("--data", default=None, help="data folder: jobs database, uploads, bundles")
@@ -526,7 +546,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     serve.set_defaults(run=_cmd_serve)
 
-    worker = sub.add_parser("worker", help="run a Celery worker of the distributed mode (docs/deploy.md)")
+    worker = sub.add_parser(
+        "worker",
+        help="run a Celery worker of the distributed mode (docs/deploy.md)",
+    )
+    _list_settings(worker)
     worker.add_argument("--queues", default=None, help="comma-separated queues (SPARIS_CELERY_QUEUE: cpu)")
     worker.add_argument("--data", default=None, help="the shared data folder (SPARIS_DATA_DIR)")
     worker.add_argument("--hostname", default=None, help="worker name, e.g. gpu0@%%h (one worker per GPU)")

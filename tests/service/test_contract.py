@@ -171,3 +171,15 @@ def test_store_progress_never_goes_down_and_a_job_is_claimed_once(tmp_path):
     assert store.get(job.id).progress == 1.0
     store.finish(job.id, Status.FAILED)  # a finished job stays finished
     assert store.get(job.id).status == "succeeded"
+
+
+def test_serve_help_lists_every_setting():
+    from service.settings import Settings
+
+    run = [sys.executable, "-m", "sparis.cli"]
+    text = subprocess.run([*run, "serve", "--help"], capture_output=True, text=True, check=True).stdout
+    for name in Settings.model_fields:
+        assert f"SPARIS_{name.upper()} " in text
+    assert "SPARIS_JOB_SCHED_IDLE" in text and "SCHED_IDLE" in text
+    version = subprocess.run([*run, "--version"], capture_output=True, text=True, check=True).stdout
+    assert version.startswith("sparis 0.")
