@@ -38,8 +38,15 @@ def not_found(what: str = "job") -> ApiError:
     return ApiError(404, f"{what}_not_found", f"no such {what}")
 
 
+#: seconds a client should wait before sending a refused request again: a full queue, an object store
+#: that did not answer
+RETRY_AFTER_S = {429: 30, 503: 10}
+
+
 def _response(err: ApiError) -> JSONResponse:
     response = JSONResponse(err.body(), status_code=err.status, media_type=PROBLEM)
+    if err.status in RETRY_AFTER_S:  # nothing was done: a client may send it again, after this long
+        response.headers["Retry-After"] = str(RETRY_AFTER_S[err.status])
     if err.status == 413:
         # the rest of the body is not wanted: without this the server would keep reading (and
         # discarding) it to reuse the connection, up to all of a 300 MiB body it has refused

@@ -1,7 +1,33 @@
 """Client of the Sparis job service."""
 
 from sparis_client.client import Client, Job
-from sparis_client.errors import ApiError, ClientError, JobFailed, TransportError
+from sparis_client.errors import (
+    ApiError,
+    Busy,
+    ClientError,
+    Conflict,
+    InvalidInput,
+    JobFailed,
+    NotFound,
+    TransportError,
+    Unauthorized,
+    UploadInterrupted,
+    WaitTimeout,
+)
 
-__all__ = ["ApiError", "Client", "ClientError", "Job", "JobFailed", "TransportError"]
+__all__ = [
+    "ApiError",
+    "Busy",
+    "Client",
+    "ClientError",
+    "Conflict",
+    "InvalidInput",
+    "Job",
+    "JobFailed",
+    "NotFound",
+    "TransportError",
+    "Unauthorized",
+    "UploadInterrupted",
+    "WaitTimeout",
+]
 __version__ = "0.1.0"

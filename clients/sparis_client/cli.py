@@ -6,11 +6,13 @@ import argparse
 import json
 import os
 import sys
+import threading
+import time
 from collections.abc import Sequence
 from typing import Any
 
 from sparis_client.client import Client
-from sparis_client.errors import ApiError, ClientError, JobFailed
+from sparis_client.errors import ClientError, JobFailed
 
 
 def parse_option(text: str) -> tuple[str, Any]:
@@ -29,9 +31,33 @@ def _print(value: Any) -> None:
     print(json.dumps(value, indent=1))
 
 
+class _Upload:
+    """``progress(sent, total)`` on stderr: redrawn on a terminal, a line every 5 s elsewhere."""
+
+    def __init__(self) -> None:
+        self.tty, self.last, self.lock = sys.stderr.isatty(), -1e9, threading.Lock()
+
+    def __call__(self, sent: int, total: int) -> None:
+        with self.lock:
+            now = time.monotonic()
+            if sent < total and now - self.last < (0.2 if self.tty else 5.0):
+                return
+            self.last = now
+            text = f"upload {sent / max(total, 1):4.0%} ({sent / 1e6:.1f} / {total / 1e6:.1f} MB)"
+            end = "\n" if sent >= total or not self.tty else ""
+            print(f"\r{text}" if self.tty else text, end=end, file=sys.stderr, flush=True)
+
+
 def _submit(client: Client, args: argparse.Namespace) -> int:
     options = dict(parse_option(o) for o in args.option)
-    job = client.submit(args.path, options=options, gt_mesh=args.gt_mesh, resume=args.resume)
+    job = client.submit(
+        args.path,
+        options=options,
+        gt_mesh=args.gt_mesh,
+        resume=args.resume,
+        progress=None if args.quiet else _Upload(),
+        parallel=args.parallel,
+    )
     print(job.id, flush=True)
     if not (args.wait or args.mesh):
         return 0
@@ -73,6 +99,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--mesh", default=None, help="with --wait: write the mesh here")
     s.add_argument("--format", choices=["ply", "obj", "glb"], default=None, help="mesh format (from --mesh)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
+    s.add_argument("--parallel", type=int, default=4, help="files uploaded at once (folders)")
     w = sub.add_parser("wait", help="wait for a job, then print its metrics")
     w.add_argument("job")
     w.add_argument("--mesh", default=None)
@@ -109,8 +136,9 @@ def run(args: argparse.Namespace) -> int:
             return _submit(client, args)
         if cmd == "info":
             _print(client.info())
-        elif cmd == "list":
-            _print([j.data for j in client.jobs(status=args.status)])
+        elif cmd == "list":  # every job, one JSON object per line as the pages arrive
+            for job in client.iter_jobs(status=args.status):
+                print(json.dumps(job.data), flush=True)
         else:
             job = client.job(args.job)
             if cmd == "wait":
@@ -138,12 +166,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return run(args)
-    except ApiError as err:
+    except ClientError as err:  # the server's refusals (ApiError) and the client's own
         print(f"sparis-client {args.command}: error: {err}", file=sys.stderr)
         return 2
-    except ClientError as err:
-        print(f"sparis-client {args.command}: error: {err}", file=sys.stderr)
-        return 2
+    except BrokenPipeError:  # `sparis-client list | head`: the reader left; say nothing more
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":

@@ -5,19 +5,39 @@ from __future__ import annotations
 import hashlib
 import json
 import sys
+import threading
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import IO, Any
 
 import httpx
 
-from sparis_client.errors import ApiError, ClientError, JobFailed, TransportError, from_response
+from sparis_client.errors import (
+    ApiError,
+    ClientError,
+    JobFailed,
+    TransportError,
+    UploadInterrupted,
+    WaitTimeout,
+    from_response,
+)
 
 ARCHIVE_SUFFIXES = (".zip", ".tar", ".tar.gz", ".tgz", ".tar.bz2", ".tar.xz")
 TERMINAL = ("succeeded", "failed", "canceled")
 #: Answers worth retrying: the server is restarting, overloaded or briefly unavailable.
 RETRY_STATUS = (502, 503, 504)
+#: Answers that say nothing was done (a full queue, an object store that did not answer): retried
+#: whatever the method, after the server's ``Retry-After``.
+REFUSED_STATUS = (429, 503)
+#: the longest ``Retry-After`` honoured, seconds (a longer one is waited for this long)
+MAX_RETRY_AFTER_S = 60.0
+#: ``Job.wait``'s default timeout: the server's own runtime limit
+WAIT_TIMEOUT_S = 24 * 3600.0
+MESH_FORMATS = ("ply", "obj", "glb")
+#: ``progress(sent, total)`` of an upload, in bytes
+UploadProgress = Callable[[int, int], None]
 
 Files = Mapping[str, bytes | str | Path]
 
@@ -59,8 +79,10 @@ class Client:
     # --- transport ----------------------------------------------------------------------------------
 
     def request(self, method: str, path: str, *, idempotent: bool = True, **kwargs: Any) -> httpx.Response:
-        """One call; connection failures (and 502-504) are retried with backoff when it is safe to."""
+        """One call; connection failures and 502-504 are retried with backoff when it is safe to, and
+        429/503 (nothing was done) always, after the server's ``Retry-After``."""
         for attempt in range(self.retries + 1):
+            wait = self.backoff_s * 2**attempt
             try:
                 response = self.http.request(method, path, **kwargs)
             except httpx.ConnectError as err:  # nothing was sent: always safe to retry
@@ -70,15 +92,17 @@ class Client:
                     raise TransportError(f"{method} {path}: {err}") from None
                 failure = err
             else:
-                if response.status_code in RETRY_STATUS and idempotent and attempt < self.retries:
-                    failure = ApiError(response.status_code, "unavailable", response.text[:200])
-                elif response.is_error:
-                    raise _error(response)
-                else:
+                status = response.status_code
+                retry = status in REFUSED_STATUS or (status in RETRY_STATUS and idempotent)
+                if not response.is_error:
                     return response
+                if not retry or attempt == self.retries:
+                    raise _error(response)
+                failure = _error(response)
+                wait = max(wait, _retry_after(response))
             if attempt == self.retries:
                 raise TransportError(f"{method} {self.url}{path}: {failure}") from None
-            time.sleep(self.backoff_s * 2**attempt)
+            time.sleep(wait)
             for value in kwargs.values():  # rewind file bodies before sending them again
                 if hasattr(value, "seek"):
                     value.seek(0)
@@ -99,10 +123,25 @@ class Client:
         return self.json("GET", "/v1/options")["options"]
 
     def jobs(self, status: str | None = None, limit: int = 50, offset: int = 0) -> list[Job]:
+        """One page of jobs, newest first (:meth:`iter_jobs` walks them all)."""
+        return [Job(self, j) for j in self._page(status, limit, offset)["jobs"]]
+
+    def iter_jobs(self, status: str | None = None, page: int = 100) -> Iterator[Job]:
+        """Every job (of ``status``), page by page over the server's ``total``."""
+        offset = 0
+        while True:
+            body = self._page(status, page, offset)
+            for data in body["jobs"]:
+                yield Job(self, data)
+            offset += len(body["jobs"])
+            if not body["jobs"] or offset >= body["total"]:
+                return
+
+    def _page(self, status: str | None, limit: int, offset: int) -> dict:
         params: dict[str, Any] = {"limit": limit, "offset": offset}
         if status:
             params["status"] = status
-        return [Job(self, j) for j in self.json("GET", "/v1/jobs", params=params)["jobs"]]
+        return self.json("GET", "/v1/jobs", params=params)
 
     def job(self, job_id: str) -> Job:
         return Job(self, self.json("GET", f"/v1/jobs/{job_id}"))
@@ -113,15 +152,21 @@ class Client:
         options: Mapping[str, Any] | None = None,
         gt_mesh: str | Path | None = None,
         resume: str | None = None,
+        progress: UploadProgress | None = None,
+        parallel: int = 4,
     ) -> Job:
-        """Submit a dataset: a folder (uploaded file by file, each retried and checksummed; ``resume``
-        with a job id skips what already arrived), a ``.zip``/``.tar`` archive (one multipart request),
-        or a mapping of dataset paths to bytes or files. Returns the queued job."""
+        """Submit a dataset: a folder (uploaded file by file, ``parallel`` at a time, each retried and
+        checksummed; ``resume`` with a job id skips what already arrived), a ``.zip``/``.tar`` archive
+        (one multipart request), or a mapping of dataset paths to bytes or files. ``progress(sent,
+        total)`` follows the bytes. Returns the queued job.
+
+        If the upload fails, a refused dataset's job is deleted; after a network failure it is kept and
+        :class:`UploadInterrupted` names it (``resume=`` that id finishes the upload)."""
         options = dict(options or {})
         if isinstance(source, (str, Path)) and Path(source).is_file():
             if not str(source).lower().endswith(ARCHIVE_SUFFIXES):
                 raise ClientError(f"{source}: not a dataset folder or a .zip/.tar archive")
-            return self._submit_archive(Path(source), options, gt_mesh)
+            return self._submit_archive(Path(source), options, gt_mesh, progress)
         if isinstance(source, (str, Path)):
             root = Path(source)
             if not root.is_dir():
@@ -138,34 +183,62 @@ class Client:
             if resume
             else Job(self, self.json("POST", "/v1/jobs", json={"options": options}, idempotent=False))
         )
-        have = {f["name"]: f["sha256"] for f in job.files()}
-        for name, value in files.items():
-            self._put(job.id, name, value, have)
         if gt_mesh is not None:
-            suffix = Path(gt_mesh).suffix.lower()
-            self._put(job.id, f"_gt_mesh{suffix}", Path(gt_mesh), have)
-        job.data = self.json("POST", f"/v1/jobs/{job.id}/commit")
+            files[f"_gt_mesh{Path(gt_mesh).suffix.lower()}"] = Path(gt_mesh)
+        try:
+            self._upload(job.id, files, progress, parallel)
+            job.data = self.json("POST", f"/v1/jobs/{job.id}/commit")
+        except ApiError:
+            if not resume:  # the server refused the dataset: nothing to resume
+                job.delete()
+            raise
+        except TransportError as err:
+            raise UploadInterrupted(job.id, err) from None
         return job
 
-    def _put(self, job_id: str, name: str, value: bytes | str | Path, have: Mapping[str, str]) -> None:
+    def _upload(
+        self,
+        job_id: str,
+        files: Mapping[str, bytes | str | Path],
+        progress: UploadProgress | None,
+        parallel: int,
+    ) -> None:
+        have = {f["name"]: f["sha256"] for f in self.json("GET", f"/v1/jobs/{job_id}/files")["files"]}
+        sizes = {
+            name: len(v) if isinstance(v, bytes) else Path(v).stat().st_size for name, v in files.items()
+        }
+        counter = _Sent(sum(sizes.values()), progress)
+        with ThreadPoolExecutor(max(1, parallel)) as pool:
+            done = [pool.submit(self._put, job_id, n, v, have, counter) for n, v in files.items()]
+            for future in done:
+                future.result()  # the first failure is raised, the others still finish or fail
+
+    def _put(
+        self, job_id: str, name: str, value: bytes | str | Path, have: Mapping[str, str], sent: _Sent
+    ) -> None:
         if isinstance(value, bytes):
             digest = hashlib.sha256(value).hexdigest()
         else:
             digest = _sha256(Path(value))
         if have.get(name) == digest:
+            sent.add(len(value) if isinstance(value, bytes) else Path(value).stat().st_size)
             return  # arrived in an earlier try
         headers = {"Content-SHA256": digest, "Content-Type": "application/octet-stream"}
         path = f"/v1/jobs/{job_id}/files/{name}"
         if isinstance(value, bytes):
             self.request("PUT", path, content=value, headers=headers)
+            sent.add(len(value))
             return
         with open(value, "rb") as fh:
-            self.request("PUT", path, content=_FileBody(fh), headers=headers)
+            self.request("PUT", path, content=_FileBody(fh, sent), headers=headers)
 
-    def _submit_archive(self, archive: Path, options: dict, gt_mesh: str | Path | None) -> Job:
+    def _submit_archive(
+        self, archive: Path, options: dict, gt_mesh: str | Path | None, progress: UploadProgress | None
+    ) -> Job:
         with open(archive, "rb") as fh:
-            parts: list[tuple[str, tuple[str, IO[bytes], str]]] = [
-                ("archive", (archive.name, fh, "application/octet-stream"))
+            sent = _Sent(archive.stat().st_size, progress)
+            parts: list[tuple[str, tuple[str, Any, str]]] = [
+                ("archive", (archive.name, _Counted(fh, sent), "application/octet-stream"))
             ]
             mesh_fh = open(gt_mesh, "rb") if gt_mesh else None
             try:
@@ -180,18 +253,60 @@ class Client:
         return Job(self, body)
 
 
-class _FileBody:
-    """A file streamed in 1 MiB chunks that :meth:`Client.request` can rewind for a retry."""
+class _Sent:
+    """Bytes sent so far by every upload thread, reported to ``progress(sent, total)``."""
 
-    def __init__(self, fh: IO[bytes]):
-        self.fh = fh
+    def __init__(self, total: int, progress: UploadProgress | None):
+        self.total, self.progress, self.sent = total, progress, 0
+        self.lock = threading.Lock()
+
+    def add(self, n: int) -> None:
+        with self.lock:
+            self.sent += n
+            sent = self.sent
+        if self.progress is not None:
+            self.progress(sent, self.total)
+
+
+class _FileBody:
+    """A file streamed in 1 MiB chunks that :meth:`Client.request` can rewind for a retry (what a
+    failed try counted is taken back)."""
+
+    def __init__(self, fh: IO[bytes], sent: _Sent):
+        self.fh, self.sent, self.counted = fh, sent, 0
 
     def __iter__(self) -> Iterator[bytes]:
         while chunk := self.fh.read(1 << 20):
+            self.counted += len(chunk)
+            self.sent.add(len(chunk))
             yield chunk
 
     def seek(self, offset: int) -> None:
         self.fh.seek(offset)
+        self.sent.add(-self.counted)
+        self.counted = 0
+
+
+class _Counted:
+    """A file object whose reads are counted (the multipart encoder reads the archive through it)."""
+
+    def __init__(self, fh: IO[bytes], sent: _Sent):
+        self.fh, self.sent = fh, sent
+
+    def read(self, n: int = -1) -> bytes:
+        chunk = self.fh.read(n)
+        self.sent.add(len(chunk))
+        return chunk
+
+    def __getattr__(self, name: str) -> Any:  # seek, tell, name... of the file itself
+        return getattr(self.fh, name)
+
+
+def _retry_after(response: httpx.Response) -> float:
+    try:
+        return min(MAX_RETRY_AFTER_S, max(0.0, float(response.headers.get("retry-after", 0))))
+    except ValueError:  # an HTTP date: not sent by this server
+        return 0.0
 
 
 def _error(response: httpx.Response) -> ApiError:
@@ -227,20 +342,31 @@ class Job:
         return self.client.json("GET", f"/v1/jobs/{self.id}/files")["files"]
 
     def wait(
-        self, progress: bool = False, poll_s: float = 1.0, timeout_s: float | None = None, check: bool = True
+        self,
+        progress: bool = False,
+        poll_s: float = 1.0,
+        timeout_s: float | None = WAIT_TIMEOUT_S,
+        check: bool = True,
+        on_status: Callable[[dict], None] | None = None,
     ) -> dict:
-        """Block until the job ends; ``progress`` draws a bar per stage on stderr. Raises
-        :class:`JobFailed` if it failed or was canceled (unless ``check=False``)."""
+        """Block until the job ends; ``progress`` draws a bar per stage on stderr; ``on_status(job)`` is
+        called whenever its status, stage or progress changes. Raises :class:`JobFailed` if it failed or
+        was canceled (unless ``check=False``), :class:`WaitTimeout` after ``timeout_s`` (None: never)."""
         start = time.monotonic()
         bar = _Bar(sys.stderr) if progress else None
+        seen = None
         while True:
             job = self.refresh()
             if bar:
                 bar.show(job)
+            key = (job["status"], job.get("stage"), job.get("progress"))
+            if on_status is not None and key != seen:
+                on_status(job)
+            seen = key
             if job["status"] in TERMINAL:
                 break
             if timeout_s is not None and time.monotonic() - start > timeout_s:
-                raise ClientError(f"job {self.id} still {job['status']} after {timeout_s} s")
+                raise WaitTimeout(f"job {self.id} still {job['status']} after {timeout_s} s")
             time.sleep(poll_s)
         if bar:
             bar.close()
@@ -254,23 +380,28 @@ class Job:
             for line in self.client.json("GET", f"/v1/jobs/{self.id}/logs", params={"since": since})["lines"]
         ]
 
-    def events(self) -> Iterator[tuple[str, dict]]:
+    def events(self, reconnects: int = 5) -> Iterator[tuple[str, dict]]:
         """Server-sent events as ``(event, data)``: ``job`` on each change, ``log`` per line; ends with
-        the job."""
-        with self.client.http.stream("GET", f"/v1/jobs/{self.id}/events", timeout=None) as response:
-            if response.is_error:
-                response.read()
-                raise _error(response)
-            event, data = "message", ""
-            for line in response.iter_lines():
-                if not line:
-                    if data:
-                        yield event, json.loads(data)
-                    event, data = "message", ""
-                elif line.startswith("event:"):
-                    event = line[6:].strip()
-                elif line.startswith("data:"):
-                    data += line[5:].strip()
+        the job. A dropped stream is opened again (``reconnects`` times) from the last line seen
+        (``Last-Event-ID``), so no line comes twice."""
+        last: str | None = None
+        for attempt in range(reconnects + 1):
+            headers = {"Last-Event-ID": last} if last else {}
+            try:
+                with self.client.http.stream(
+                    "GET", f"/v1/jobs/{self.id}/events", timeout=None, headers=headers
+                ) as response:
+                    if response.is_error:
+                        response.read()
+                        raise _error(response)
+                    for event, data, ident in _parse_events(response.iter_lines()):
+                        last = ident or last
+                        yield event, data
+                    return
+            except httpx.TransportError as err:
+                if attempt == reconnects:
+                    raise TransportError(f"events of job {self.id}: {err}") from None
+                time.sleep(self.client.backoff_s * 2**attempt)
 
     def cancel(self) -> dict:
         self.data = self.client.json("POST", f"/v1/jobs/{self.id}/cancel")
@@ -287,7 +418,10 @@ class Job:
         return self.client.json("GET", f"/v1/jobs/{self.id}/metrics")
 
     def download_mesh(self, path: str | Path, format: str | None = None) -> Path:
-        fmt = format or (Path(path).suffix.lstrip(".").lower() or "ply")
+        """The mesh as PLY, OBJ or GLB (``format``, else from the file name's suffix, else PLY)."""
+        fmt = (format or Path(path).suffix.lstrip(".") or "ply").lower()
+        if fmt not in MESH_FORMATS:
+            raise ClientError(f"{path}: no mesh format {fmt!r}; the server writes {', '.join(MESH_FORMATS)}")
         return self._download(f"/v1/jobs/{self.id}/mesh", Path(path), params={"format": fmt})
 
     def download_bundle(self, path: str | Path) -> Path:
@@ -305,6 +439,22 @@ class Job:
                     fh.write(chunk)
         tmp.replace(path)
         return path
+
+
+def _parse_events(lines: Iterator[str]) -> Iterator[tuple[str, dict, str | None]]:
+    """``text/event-stream`` lines -> ``(event, data, id)`` per event."""
+    event, data, ident = "message", "", None
+    for line in lines:
+        if not line:
+            if data:
+                yield event, json.loads(data), ident
+            event, data, ident = "message", "", None
+        elif line.startswith("event:"):
+            event = line[6:].strip()
+        elif line.startswith("data:"):
+            data += line[5:].strip()
+        elif line.startswith("id:"):
+            ident = line[3:].strip()
 
 
 class _Bar:

@@ -43,6 +43,19 @@ class Busy(ApiError):
     """429/507: the server is full; try again later."""
 
 
+class WaitTimeout(ClientError):
+    """``job.wait()`` gave up: the job is still running (it is not canceled)."""
+
+
+class UploadInterrupted(TransportError):
+    """The network failed during ``submit``: the job is kept; ``submit(..., resume=job_id)`` (or
+    ``sparis-client submit --resume JOB_ID``) sends what did not arrive."""
+
+    def __init__(self, job_id: str, cause: Exception):
+        super().__init__(f"upload of job {job_id} interrupted ({cause}); resume with --resume {job_id}")
+        self.job_id = job_id
+
+
 class JobFailed(ClientError):
     """``job.wait()`` saw the job end failed or canceled."""
 
