@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import time
 from collections.abc import AsyncIterator
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,10 @@ from service.storage import JobFiles, JobPaths, StorageError, job_paths
 from service.store import STAGES, TERMINAL, Job, JobStore, Status
 
 FORM_PARTS = {"files", "archive", "options", "gt_mesh"}
+
+
+#: seconds a running job may show no stage, then no progress, before ``waiting`` says why
+STARTING_S, STARVED_S = 10.0, 60.0
 
 
 class Jobs:
@@ -52,6 +57,31 @@ class Jobs:
         self.settings.data_dir.mkdir(parents=True, exist_ok=True)
         if shutil.disk_usage(self.settings.data_dir).free < self.settings.min_free_bytes:
             raise ApiError(507, "insufficient_storage", "the server's disk is nearly full; try again later")
+
+    def waiting(self, job: Job, now: float | None = None) -> str | None:
+        """Why a job shows no progress, in words (None when it is moving or finished)."""
+        now = time.time() if now is None else now
+        if job.status == Status.QUEUED:
+            ahead = self.store.ahead(job.id)
+            if self.settings.executor == "embedded":
+                running = self.store.count(Status.RUNNING)
+                return f"waiting for a slot: {running} of {self.settings.slots} running, {ahead} queued ahead"
+            return f"waiting for a worker: {ahead} queued ahead"
+        if job.status != Status.RUNNING:
+            return None
+        quiet = now - job.updated
+        busy = f"job processes run at nice {self.settings.job_nice}" + (
+            " under SCHED_IDLE (CPU only when the machine is otherwise idle)"
+            if self.settings.job_sched_idle
+            else ""
+        )
+        if job.stage is None and quiet > STARTING_S:
+            return f"started {quiet:.0f} s ago, no stage yet: the job process is waiting for CPU ({busy})"
+        if quiet > STARVED_S:
+            return (
+                f"no progress reported for {quiet:.0f} s: a stage without steps, or a busy machine ({busy})"
+            )
+        return None
 
     def check_queue(self) -> None:
         if self.store.count(Status.QUEUED) >= self.settings.max_queued:

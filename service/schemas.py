@@ -37,6 +37,11 @@ class Job(BaseModel):
     input: dict[str, Any] | None = Field(None, description="summary of the validated input")
     timings: dict[str, float] = Field(description="seconds per finished stage")
     error: JobError | None = None
+    waiting: str | None = Field(
+        None,
+        description="GET /v1/jobs/{id} only: why a job shows no progress (waiting for a slot, or its "
+        "process getting no CPU on a busy machine)",
+    )
 
 
 class JobList(BaseModel):
@@ -144,4 +149,4 @@ def job_view(job: StoredJob) -> Job:
     return Job(**job_dict(job))
 
 
-_JOB_FIELDS = [k for k in Job.model_fields if k != "error"]
+_JOB_FIELDS = [k for k in Job.model_fields if k not in ("error", "waiting")]

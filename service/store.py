@@ -317,6 +317,15 @@ class JobStore:
             self.db.query(f"SELECT COUNT(*) AS n FROM jobs WHERE status IN ({marks})", statuses)[0]["n"]
         )
 
+    def ahead(self, job_id: str) -> int:
+        """Queued jobs that will be claimed before this one."""
+        rows = self.db.query(
+            "SELECT COUNT(*) AS n FROM jobs WHERE status = 'queued'"
+            " AND queued_at < (SELECT queued_at FROM jobs WHERE id = ?)",
+            (job_id,),
+        )
+        return int(rows[0]["n"])
+
     def queue(self, job_id: str, summary: dict | None = None, from_stage: str | None = None) -> bool:
         """uploading/finished -> queued (commit, restart); False if the job is not in such a state."""
         now = time.time()

@@ -220,10 +220,10 @@ def list_jobs(
 
 
 @router.get("/{job_id}", response_model=Job)
-async def get_job(job: OwnedJob) -> Response:
+async def get_job(jobs: JobsDep, job: OwnedJob) -> Response:
     # Every client polls this: answered on the event loop (a WAL read takes well under a millisecond)
     # with the body built directly, no thread hop and no second validation.
-    body = json.dumps(job_dict(job))
+    body = json.dumps({**job_dict(job), "waiting": jobs.waiting(job)})
     return Response(body, media_type="application/json")
 
 

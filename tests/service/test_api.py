@@ -13,7 +13,7 @@ from PIL import Image
 
 from service.auth import hash_token
 from sparis.pipeline.stages import NAMES
-from tests.service.conftest import multipart, wait_for
+from tests.service.conftest import make_settings, multipart, wait_for
 
 PROBLEM = "application/problem+json"
 
@@ -395,3 +395,31 @@ def test_retention_removes_old_jobs_and_abandoned_uploads(client, tiny_files):
     gone = clean_expired(settings, store, now=time.time() + settings.retention_s + 1)
     assert set(gone) == {done, abandoned}
     assert client.get("/v1/jobs").json()["total"] == 0
+
+
+def test_a_job_says_why_it_waits(tmp_path, make_client, tiny_files):
+    from service.jobs import Jobs
+    from service.store import JobStore, Status
+
+    store = JobStore(f"sqlite:///{tmp_path / 'jobs.db'}")
+    store.migrate()
+    settings = make_settings(tmp_path / "data", slots=1, job_sched_idle=True)
+    jobs = Jobs(store, settings, settings.job_files(), None)
+    first, second = store.create({}, None), store.create({}, None)
+    for job in (first, second):
+        store.queue(job.id, {})
+    assert jobs.waiting(store.get(second.id)) == "waiting for a slot: 0 of 1 running, 1 queued ahead"
+    running = store.claim("w", first.id)
+    assert running is not None and jobs.waiting(running, now=running.updated + 1) is None
+    text = jobs.waiting(running, now=running.updated + 30)
+    assert text is not None and "no stage yet" in text and "SCHED_IDLE" in text
+    store.progress(first.id, "training", 0.5)
+    moving = store.get(first.id)
+    assert jobs.waiting(moving, now=moving.updated + 30) is None
+    assert "no progress reported for 90 s" in jobs.waiting(moving, now=moving.updated + 90)
+    store.finish(first.id, Status.SUCCEEDED)
+    assert jobs.waiting(store.get(first.id)) is None
+    # through the API: the field is there, None while a job moves or is done
+    client = make_client()
+    job = client.post("/v1/jobs", files=multipart(tiny_files)).json()
+    assert "waiting" in client.get(f"/v1/jobs/{job['id']}").json()
