@@ -75,7 +75,7 @@ class LogList(BaseModel):
 
 class OptionInfo(BaseModel):
     name: str
-    type: Literal["string", "integer", "boolean"]
+    type: Literal["string", "integer", "boolean", "object"]
     nullable: bool
     default: Any
     choices: list[str] | None = None

@@ -267,22 +267,37 @@ def _cmd_fuse(args: argparse.Namespace) -> int:
     return 0
 
 
+def _job_options(args: argparse.Namespace):
+    """The job's options from the generated flags (the service's names), ``--config FILE`` and the
+    dotted config flags (which win over the file), checked as the service checks them."""
+    from sparis.pipeline.configtree import ConfigError, load_table, parse_text, read_file
+    from sparis.pipeline.options import describe, parse_options, parse_pairs
+
+    pairs = [
+        f"{row['name']}={v}"
+        for row in describe()
+        if (v := getattr(args, f"opt_{row['name']}", None)) is not None
+    ]
+    values = parse_pairs(pairs)
+    for legacy in ("angular_filter", "refine_poses"):  # --no-angular-filter, --no-refine-poses
+        if getattr(args, f"no_{legacy}", False):
+            values[legacy] = False
+    try:
+        overrides = read_file(Path(args.config)) if args.config else {}
+        rows = load_table()
+        for name, row in rows.items():
+            text = getattr(args, f"cfg:{name}", None)
+            if text is not None:
+                overrides[name] = parse_text(row, text)
+    except ConfigError as err:
+        raise CliError(f"{err}") from None
+    return parse_options({**values, **({"config": overrides} if overrides else {})})
+
+
 def _cmd_reconstruct(args: argparse.Namespace) -> int:
-    from sparis.pipeline.run import JobOptions, reconstruct
+    from sparis.pipeline.run import reconstruct
 
-    options = JobOptions(
-        profile=args.profile,
-        views=args.views,
-        sampling=args.sampling,
-        matcher=args.matcher,
-        onnx_model=args.onnx_model,
-        iterations=args.iterations,
-        ablation=args.ablation,
-        angular_filter=not args.no_angular_filter,
-        refine_poses=not args.no_refine_poses,
-        device=args.device,
-    )
-
+    options = _job_options(args)
     console = Console(quiet=args.quiet)
     metrics = reconstruct(
         Path(args.input),
@@ -295,6 +310,62 @@ def _cmd_reconstruct(args: argparse.Namespace) -> int:
     )
     print(json.dumps(metrics))
     return 0
+
+
+def _cmd_config(args: argparse.Namespace) -> int:
+    from sparis.pipeline.configtree import JobConfig
+    from sparis.pipeline.run import configs
+
+    config = JobConfig(*configs(_job_options(args))).to_dict()
+    plain = json.loads(json.dumps(config))  # tuples as lists
+    if args.json:
+        print(json.dumps(plain, indent=1))
+    else:
+        import yaml
+
+        print(yaml.safe_dump(plain, sort_keys=False), end="")
+    return 0
+
+
+def _job_arguments(parser: argparse.ArgumentParser) -> None:
+    """The job's options (named as in the service) and every config field as a dotted flag, both
+    generated from their definitions (``sparis.pipeline.options``, ``config_fields.json``)."""
+    from sparis.pipeline.configtree import OWNED_BY_OPTIONS, load_table
+    from sparis.pipeline.options import describe
+
+    group = parser.add_argument_group("job options (the service's options, same names)")
+    for row in describe():
+        if row["type"] == "object":
+            continue
+        kwargs: dict = {
+            "dest": f"opt_{row['name']}",
+            "default": None,
+            "help": (row["help"] + (f" ({row['default']})" if row["default"] is not None else "")).replace(
+                "%",
+                "%%",  # argparse formats help with %
+            ),
+        }
+        if row["choices"]:
+            kwargs["choices"] = row["choices"]
+        elif row["type"] == "boolean":
+            kwargs["choices"] = ["true", "false"]
+        else:
+            kwargs["metavar"] = row["type"].upper()
+        group.add_argument(f"--{row['name'].replace('_', '-')}", **kwargs)
+    for legacy in ("angular-filter", "refine-poses"):  # older spellings of --X false
+        group.add_argument(f"--no-{legacy}", action="store_true", help=argparse.SUPPRESS)
+    config = parser.add_argument_group(
+        "method config: any field by its dotted name, over the profile (sparis config show lists them)"
+    )
+    config.add_argument(
+        "--config", default=None, metavar="FILE", help="YAML or JSON of config fields (nested or dotted)"
+    )
+    for name, row in load_table().items():
+        if name in OWNED_BY_OPTIONS:  # set by the job option above
+            continue
+        kind = {"numbers": "N,N,..", "off": "null"}.get(row["type"], row["type"].upper())
+        text = row["help"].replace("%", "%%") or None
+        config.add_argument(f"--{name}", dest=f"cfg:{name}", default=None, metavar=kind, help=text)
 
 
 def _settings(args: argparse.Namespace, **names: str):
@@ -488,32 +559,28 @@ def build_parser() -> argparse.ArgumentParser:
     )
     fuse.set_defaults(run=_cmd_fuse)
 
-    rec = sub.add_parser("reconstruct", help="the whole job: dataset -> mesh.ply, metrics.json, scene.zarr")
+    rec = sub.add_parser(
+        "reconstruct",
+        help="the whole job: dataset -> mesh.ply, metrics.json, scene.zarr",
+        usage="sparis reconstruct INPUT --output DIR [options] [--config FILE] [--FIELD.NAME VALUE ...]",
+    )
     rec.add_argument("input", help="dataset folder (any supported format) or a scene bundle")
     rec.add_argument("--output", required=True, help="output folder; a partial run there is resumed")
-    rec.add_argument("--profile", choices=["smoke", "fast", "paper"], default="fast", help="method profile")
-    rec.add_argument("--views", type=_positive("--views", 1), default=None, help="number of views to use")
-    rec.add_argument("--sampling", choices=["all", "uniform", "coverage"], default=None, help="view sampling")
-    rec.add_argument("--matcher", choices=["xfeat", "sift", "onnx"], default="xfeat", help="matcher backend")
-    rec.add_argument("--onnx-model", default=None, help="dense matcher model for --matcher onnx")
     rec.add_argument("--gt-mesh", default=None, help="GT mesh (input world frame) for the F-score family")
-    rec.add_argument(
-        "--iterations",
-        type=_positive("--iterations", 1),
-        default=None,
-        help="override the profile's training iterations",
-    )
-    rec.add_argument(
-        "--ablation",
-        default=None,
-        help="loss ablation: no_priors, normals, depth, reprojection, all, no_epipolar_weight, "
-        "no_plane_priors, no_surface_sdf",
-    )
-    rec.add_argument("--no-angular-filter", action="store_true", help="ablation: source = most matches")
-    rec.add_argument("--no-refine-poses", action="store_true", help="use the given poses as they are")
-    rec.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
     rec.add_argument("--quiet", action="store_true", help="no progress on stderr (the JSON still comes)")
+    _job_arguments(rec)
     rec.set_defaults(run=_cmd_reconstruct)
+
+    cfg = sub.add_parser("config", help="the method config a job runs with")
+    cfg_sub = cfg.add_subparsers(dest="config_command", required=True)
+    show = cfg_sub.add_parser(
+        "show",
+        help="print the resolved config (profile, options, overrides) as YAML",
+        usage="sparis config show [--json] [options] [--config FILE] [--FIELD.NAME VALUE ...]",
+    )
+    show.add_argument("--json", action="store_true", help="print JSON")
+    _job_arguments(show)
+    show.set_defaults(run=_cmd_config)
 
     mesh = sub.add_parser("mesh", help="re-extract the mesh of a trained bundle")
     mesh.add_argument("bundle", help="SCENE.zarr with a training stage")

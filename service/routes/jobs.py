@@ -340,16 +340,15 @@ async def events(
     job: OwnedJob,
     since: Annotated[int, Query(ge=0, le=MAX_INT, description="log lines after this id")] = 0,
     last_event_id: Annotated[
-        str | None,
-        Header(description="a reconnecting client's last id: resume after it", pattern="^[0-9]{1,16}$"),
+        str | None, Header(description="a reconnecting client's last event id: go on after it")
     ] = None,
 ) -> StreamingResponse:
     """Server-sent events: ``job`` (the job, on every change) and ``log`` (each new line, its id the
     line's); the stream ends after the job reaches a final status. A reconnect with ``Last-Event-ID``
     goes on after that line instead of replaying the log."""
     store, job_id = jobs.store, job.id
-    if last_event_id is not None:
-        since = max(since, int(last_event_id))
+    if last_event_id is not None and last_event_id.isdigit() and len(last_event_id) <= 16:
+        since = max(since, int(last_event_id))  # any other id is not one this server sent: ignored
 
     async def stream():
         last, cursor = None, since

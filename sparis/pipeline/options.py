@@ -7,6 +7,7 @@ without importing the method.
 from __future__ import annotations
 
 import dataclasses
+import json
 import re
 from dataclasses import dataclass, field
 from typing import Any
@@ -39,6 +40,8 @@ def _opt(
     pattern: str | None = None,
 ):
     meta = {"help": help, "choices": choices, "minimum": minimum, "maximum": maximum, "pattern": pattern}
+    if isinstance(default, dict):
+        return field(default_factory=dict, metadata=meta)
     return field(default=default, metadata=meta)
 
 
@@ -69,6 +72,10 @@ class JobOptions:
     device: str = _opt(
         "auto", "torch device: auto (cuda if available), cpu, cuda, cuda:N, mps", pattern=DEVICE_PATTERN
     )
+    #: applied after the profile, the ablation and the options above (sparis.pipeline.configtree)
+    config: dict[str, Any] = _opt(  # noqa: RUF009 (a field with a default_factory)
+        {}, 'any field of the method config by its dotted name: {"loss.depth": 0.02} (sparis config show)'
+    )
 
 
 class OptionError(SparisError, ValueError):
@@ -80,7 +87,7 @@ class OptionError(SparisError, ValueError):
 
 def _type_name(annotation: str) -> str:
     base = annotation.replace(" | None", "")
-    return {"str": "string", "int": "integer", "bool": "boolean"}[base]
+    return {"str": "string", "int": "integer", "bool": "boolean", "dict[str, Any]": "object"}[base]
 
 
 def describe() -> list[dict[str, Any]]:
@@ -93,7 +100,7 @@ def describe() -> list[dict[str, Any]]:
                 "name": f.name,
                 "type": _type_name(annotation),
                 "nullable": "None" in annotation,
-                "default": f.default,
+                "default": getattr(JobOptions(), f.name),
                 "choices": list(f.metadata["choices"]) if f.metadata["choices"] else None,
                 "minimum": f.metadata["minimum"],
                 "maximum": f.metadata["maximum"],
@@ -118,7 +125,38 @@ def json_schema() -> dict[str, Any]:
         if row["pattern"] is not None:
             one["pattern"] = row["pattern"]
         properties[row["name"]] = {"anyOf": [one, {"type": "null"}]} if row["nullable"] else one
+    properties["config"] = {**properties["config"], **_config_schema()}
     return {"type": "object", "properties": properties, "additionalProperties": False}
+
+
+def _config_schema() -> dict[str, Any]:
+    from sparis.pipeline.configtree import OWNED_BY_OPTIONS, load_table
+
+    kinds: dict[str, dict[str, Any]] = {
+        "integer": {"type": "integer"},
+        "number": {"type": "number"},
+        "boolean": {"type": "boolean"},
+        "string": {"type": "string", "maxLength": 1000},
+        "numbers": {"type": "array", "items": {"type": "number"}},
+        "off": {"type": "null"},
+    }
+    properties: dict[str, Any] = {}
+    for name, row in load_table().items():
+        if name in OWNED_BY_OPTIONS:
+            continue
+        one = json.loads(json.dumps(kinds[row["type"]]))  # a copy, nested items too
+        target = one["items"] if row["type"] == "numbers" else one
+        if "minimum" in row:
+            target["minimum"] = row["minimum"]
+        if "maximum" in row:
+            target["maximum"] = row["maximum"]
+        if row.get("choices"):
+            one["enum"] = row["choices"]
+        if row["help"]:
+            one["description"] = row["help"]
+        nullable = row["nullable"] and row["type"] != "off"
+        properties[name] = {"anyOf": [one, {"type": "null"}]} if nullable else one
+    return {"properties": properties, "additionalProperties": False}
 
 
 def parse_options(values: dict[str, Any]) -> JobOptions:
@@ -135,6 +173,9 @@ def parse_options(values: dict[str, Any]) -> JobOptions:
                 raise OptionError("invalid_option", name, "may not be null")
             continue
         kind = row["type"]
+        if kind == "object":
+            values[name] = _config_overrides(value)
+            continue
         ok = {
             "string": isinstance(value, str),
             "integer": isinstance(value, int) and not isinstance(value, bool),
@@ -154,6 +195,16 @@ def parse_options(values: dict[str, Any]) -> JobOptions:
     if options.matcher == "onnx" and not options.onnx_model:
         raise OptionError("invalid_option", "onnx_model", "matcher onnx needs onnx_model")
     return options
+
+
+def _config_overrides(value: Any) -> dict[str, Any]:
+    from sparis.pipeline.configtree import ConfigError, check_overrides
+
+    try:
+        return check_overrides(value)
+    except ConfigError as err:
+        field = "config" if err.field == "config" else f"config.{err.field}"
+        raise OptionError("invalid_option", field, err.message) from None
 
 
 def parse_pairs(pairs: list[str]) -> dict[str, Any]:
@@ -176,6 +227,13 @@ def parse_pairs(pairs: list[str]) -> dict[str, Any]:
                 values[name] = int(text)
             except ValueError:
                 raise OptionError("invalid_option", name, f"must be an integer, got {text!r}") from None
+        elif row["type"] == "object":
+            try:
+                values[name] = json.loads(text)
+            except ValueError:
+                raise OptionError(
+                    "invalid_option", name, f"must be a JSON object, got {text[:100]!r}"
+                ) from None
         elif row["type"] == "boolean":
             if text.lower() not in ("true", "false", "1", "0", "yes", "no"):
                 raise OptionError("invalid_option", name, f"must be true or false, got {text!r}")

@@ -16,7 +16,8 @@ from sparis.engine.trainer import Cancelled, Progress, resolve_device
 from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.mesh.codec import export_mesh, read_mesh
 from sparis.metrics.codec import read_metrics
-from sparis.pipeline.options import JobOptions
+from sparis.pipeline.configtree import ConfigError, JobConfig, apply
+from sparis.pipeline.options import JobOptions, OptionError
 from sparis.pipeline.stages import NAMES, STAGES, StageContext
 from sparis.priors.build import PriorConfig
 from sparis.priors.matching import MatcherConfig
@@ -39,7 +40,15 @@ def configs(options: JobOptions) -> tuple[SamplingConfig, PriorConfig, Reconstru
         device=options.device,
         **({"iterations": options.iterations} if options.iterations else {}),
     )
-    return SamplingConfig(method=method, views=options.views), priors, dataclasses.replace(recon, train=train)
+    resolved = JobConfig(
+        SamplingConfig(method=method, views=options.views), priors, dataclasses.replace(recon, train=train)
+    )
+    if options.config:  # any field, by its dotted name, over what the options chose
+        try:
+            resolved = apply(resolved, options.config)
+        except ConfigError as err:
+            raise OptionError("invalid_option", f"config.{err.field}", err.message) from None
+    return resolved.sampling, resolved.priors, resolved.recon
 
 
 def reconstruct(

@@ -43,7 +43,7 @@ class GeometryNormalConfig:
     #: dropped for that (realistic seed 7: plane cells 30 % of the image at 0.05, 42 % at 0.2, 93-96 %
     #: within 5 cm either way)
     max_free_fraction: float = 0.2
-    seed: int = 0
+    seed: int = 0  #: seed of the RANSAC samples (the same priors give the same planes)
     snap_deg: float = 10.0  #: a plane's normal within this of one of the scene's main directions takes it
     direction_deg: float = 5.0  #: fitted normals within this of each other count as one main direction
     min_direction_share: float = 0.05  #: a main direction carries at least this share of the inliers

@@ -249,6 +249,16 @@ CORPUS: list[tuple[str, Callable[[Files], dict], int, str]] = [
     ("iterations 1e12", _opts({"iterations": 10**12}), 422, "invalid_option"),
     ("iterations 0", _opts({"iterations": 0}), 422, "invalid_option"),
     ("device banana", _opts({"device": "banana"}), 422, "invalid_option"),
+    ("config field unknown", _opts({"config": {"loss.dept": 0.1}}), 422, "invalid_option"),
+    ("config value of the wrong type", _opts({"config": {"loss.depth": "much"}}), 422, "invalid_option"),
+    ("config beyond its maximum", _opts({"config": {"mesh.resolution": 100_000}}), 422, "invalid_option"),
+    (
+        "config a server path",
+        _opts({"config": {"priors.matcher.onnx_model": "/etc/passwd"}}),
+        422,
+        "invalid_option",
+    ),
+    ("config not an object", _opts({"config": [1]}), 422, "invalid_option"),
     ("device cuda:999", _opts({"device": "cuda:999"}), 422, "invalid_option"),
     ("matcher onnx without a model", _opts({"matcher": "onnx"}), 422, "invalid_option"),
     (
