@@ -327,6 +327,21 @@ def _cmd_config(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_export(args: argparse.Namespace) -> int:
+    from sparis.data.bundle import Bundle
+    from sparis.pipeline.export import export
+
+    source = Path(args.output_or_bundle)
+    url = source / "scene.zarr" if (source / "scene.zarr").exists() else source
+    bundle = Bundle.open(url)
+    dest = Path(args.dest) if args.dest else url.with_name(f"export-{args.to}")
+    if dest.exists() and any(dest.iterdir()) and not args.overwrite:
+        raise CliError(f"{dest} is not empty; --overwrite writes into it, --dest names another folder")
+    paths = export(bundle, dest, args.to, selected_only=not args.all_views)
+    print(json.dumps({"target": args.to, "dest": str(dest), "files": [str(p) for p in paths]}))
+    return 0
+
+
 def _job_arguments(parser: argparse.ArgumentParser) -> None:
     """The job's options (named as in the service) and every config field as a dotted flag, both
     generated from their definitions (``sparis.pipeline.options``, ``config_fields.json``)."""
@@ -594,6 +609,20 @@ def build_parser() -> argparse.ArgumentParser:
     mesh.add_argument("--overwrite", action="store_true", help="replace the output file if it exists")
     mesh.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
     mesh.set_defaults(run=_cmd_mesh)
+
+    exp = sub.add_parser("export", help="a bundle's views, cameras or prior points for other tools")
+    exp.add_argument("output_or_bundle", metavar="OUT", help="an output folder (OUT/scene.zarr) or a bundle")
+    exp.add_argument(
+        "--to",
+        required=True,
+        choices=["nerfstudio", "sdfstudio", "colmap", "pointcloud", "cameras"],
+        help="nerfstudio transforms.json, sdfstudio meta_data.json, COLMAP sparse/0 (text), the prior "
+        "points as PLY, or the cameras as JSON",
+    )
+    exp.add_argument("--dest", default=None, help="folder to write (default: OUT/export-TARGET)")
+    exp.add_argument("--all-views", action="store_true", help="every view, not only the selected ones")
+    exp.add_argument("--overwrite", action="store_true", help="write into a folder that is not empty")
+    exp.set_defaults(run=_cmd_export)
 
     info = sub.add_parser("info", help="summarise a scene bundle")
     info.add_argument("bundle", help="SCENE.zarr, an fsspec URL or an exported .zip")
