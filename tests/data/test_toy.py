@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from sparis.cli import main
 from sparis.data.formats.native import read_native
 from sparis.data.formats.normals import read_normal_png
+from sparis.data.importers import load_dataset
 from sparis.data.toy.primitives import Box, Cylinder, Room, Sphere
 from sparis.data.toy.render import cast, render_view
 from sparis.data.toy.scene import make_room
@@ -181,6 +182,15 @@ def test_cli_writes_a_readable_dataset(tmp_path, capsys):
     assert trimesh.load(out / "gt_mesh.ply").faces.shape[0] > 12
     transforms = json.loads((out / "transforms.json").read_text())
     assert len(transforms["frames"]) == 3
+    # depth as nerfstudio reads it: its loader multiplies any depth file by depth_unit_scale_factor
+    # (1e-3 by default; nerfstudio/data/utils/data_utils.py get_depth_image_from_path), so 16-bit mm
+    for k, frame in enumerate(transforms["frames"]):
+        raw = cv2.imread(str(out / frame["depth_file_path"]), cv2.IMREAD_ANYDEPTH)
+        assert raw.dtype == np.uint16
+        metres = raw.astype(np.float64) * 1e-3
+        true = render_view(scene, k).depth
+        assert np.abs(metres - true)[true > 0].max() <= 0.0005 + 1e-6  # half a millimetre (float32 depth)
+    assert load_dataset(out, format="nerfstudio").frames[0].depth == "depth/0000.png"
     # A non-empty output folder is refused with a message naming it.
     assert main(["toy", str(out)]) == 2
     assert str(out) in capsys.readouterr().err

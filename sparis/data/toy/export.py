@@ -85,5 +85,22 @@ def write_toy_dataset(scene: ToyScene, out: Path, effects: CaptureEffects | None
     }
     dataset = Dataset(out, frames, GT_MESH, source)
     write_native(dataset)
-    write_transforms(dataset)
+    write_transforms(_nerfstudio_depth(dataset))
     return dataset
+
+
+def _nerfstudio_depth(dataset: Dataset) -> Dataset:
+    """The dataset as nerfstudio should read it: nerfstudio multiplies every depth file, ``.npy`` too,
+    by its ``depth_unit_scale_factor`` (1e-3 by default), so ``transforms.json`` names 16-bit PNGs in
+    millimetres beside the ``.npy`` metres (0: no depth; beyond 65.535 m clipped)."""
+    frames = []
+    for frame in dataset.frames:
+        if frame.depth and frame.depth.endswith(".npy"):
+            depth = np.load(dataset.root / frame.depth)
+            png = frame.depth.removesuffix(".npy") + ".png"
+            mm = np.clip(np.round(np.nan_to_num(depth) * 1000.0), 0, 65535).astype(np.uint16)
+            if not cv2.imwrite(str(dataset.root / png), mm):
+                raise OSError(f"could not write {dataset.root / png}")
+            frame = dataclasses.replace(frame, depth=png)
+        frames.append(frame)
+    return dataclasses.replace(dataset, frames=frames)
