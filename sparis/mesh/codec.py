@@ -20,9 +20,16 @@ MESH = "mesh"
 FORMATS = (".ply", ".obj", ".glb")
 
 
-def write_mesh(bundle: Bundle, mesh: trimesh.Trimesh, statistics: dict[str, Any], **info: Any) -> None:
-    """Stage ``mesh``: the extracted mesh (world frame) and its statistics."""
+def write_mesh(
+    bundle: Bundle,
+    mesh: trimesh.Trimesh,
+    statistics: dict[str, Any],
+    config: dict[str, Any] | None = None,
+    **info: Any,
+) -> None:
+    """Stage ``mesh``: the extracted mesh (world frame), its statistics and the extraction's config."""
     with bundle.stage(MESH, **info) as g:
+        g.attrs["config"] = config or {}
         write_array(g, "vertices", np.asarray(mesh.vertices, dtype=np.float64).reshape(-1, 3))
         write_array(g, "faces", np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3))
         visual = mesh.visual

@@ -15,10 +15,11 @@ from sparis.data.bundle import Bundle, read_attr
 METRICS = "metrics"
 
 
-def write_metrics(bundle: Bundle, values: dict[str, Any]) -> None:
-    """Stage ``metrics``: the values, plain JSON data."""
+def write_metrics(bundle: Bundle, values: dict[str, Any], config: dict[str, Any] | None = None) -> None:
+    """Stage ``metrics``: the values, plain JSON data, and the evaluation's config."""
     with bundle.stage(METRICS) as g:
         g.attrs["values"] = values
+        g.attrs["config"] = config or {}
 
 
 def read_metrics(bundle: Bundle) -> dict[str, Any]:

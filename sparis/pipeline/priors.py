@@ -54,7 +54,7 @@ def run_poses(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
     the input's kept), stored for every later stage (:attr:`Bundle.c2w`)."""
     c2w = bundle.input_c2w
     if config.poses is None:
-        bundle.write_poses(c2w, {"refined": False})
+        bundle.write_poses(c2w, {"refined": False, "config": None})
         return {"refined": False}
     start = time.perf_counter()
     views = bundle.sampling().selected.tolist()
@@ -66,7 +66,7 @@ def run_poses(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
     refined, info = refine_poses(torch.as_tensor(K[views]), torch.as_tensor(c2w[views]), tracks, config.poses)
     out = c2w.copy()
     out[views] = refined.numpy()
-    info = {"refined": True, **info, "seconds": round(time.perf_counter() - start, 3)}
+    info = {"refined": True, **info, "seconds": round(time.perf_counter() - start, 3), "config": asdict(pc)}
     bundle.write_poses(out, info)
     return info
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import asdict
 
 import numpy as np
 import torch
@@ -97,7 +98,9 @@ def _vertex_colours(model, mesh: trimesh.Trimesh, device: torch.device) -> np.nd
 def run_mesh(bundle: Bundle, config: ReconstructionConfig) -> trimesh.Trimesh:
     """Stage ``mesh``: store the extracted mesh (world frame) in the bundle."""
     mesh = extract_world_mesh(bundle, config)
-    write_mesh(bundle, mesh, mesh_statistics(mesh), resolution=config.mesh.resolution)
+    write_mesh(
+        bundle, mesh, mesh_statistics(mesh), resolution=config.mesh.resolution, config=asdict(config.mesh)
+    )
     return mesh
 
 
@@ -169,5 +172,5 @@ def run_metrics(
         values["mesh"] = values.pop("pred_mesh")
     if recon is not None and is_trained(bundle):
         values["rendering"] = rendered_metrics(bundle, recon)
-    write_metrics(bundle, values)
+    write_metrics(bundle, values, {"evaluation": asdict(config)} if gt is not None and config else {})
     return values

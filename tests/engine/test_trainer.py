@@ -231,6 +231,11 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
     assert "heldout_psnr" not in rendering and 5.0 < rendering["train_psnr"] < 60.0
     assert rendering["prior_depth"]["count"] > 0 and 0.0 <= rendering["prior_depth"]["within"] <= 1.0
     assert (out / "scene.zarr").exists() and (out / "metrics.json").exists()
+    # every stage after the input recorded the config it ran with
+    done = Bundle.open(out / "scene.zarr")
+    for stage in NAMES[1:]:
+        assert "config" in done.group[stage].attrs, stage
+    assert done.group["mesh"].attrs["config"]["resolution"] == 64  # the smoke profile's
     mesh = trimesh.load(out / "mesh.ply")
     assert len(mesh.faces) > 0
     # The mesh is in the input world frame: inside the toy room (a 2.4 m cube from the origin).
