@@ -327,6 +327,18 @@ def _cmd_config(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_report(args: argparse.Namespace) -> int:
+    from sparis.data.bundle import Bundle
+    from sparis.metrics.figures import report_html, write_figures
+
+    out = Path(args.output)
+    if not (out / "scene.zarr").exists():
+        raise CliError(f"{out}: no scene.zarr; give the --output folder of a sparis reconstruct run")
+    write_figures(Bundle.open(out / "scene.zarr"), out)
+    print(json.dumps({"report": str(report_html(out))}))
+    return 0
+
+
 def _cmd_export(args: argparse.Namespace) -> int:
     from sparis.data.bundle import Bundle
     from sparis.pipeline.export import export
@@ -609,6 +621,10 @@ def build_parser() -> argparse.ArgumentParser:
     mesh.add_argument("--overwrite", action="store_true", help="replace the output file if it exists")
     mesh.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
     mesh.set_defaults(run=_cmd_mesh)
+
+    rep = sub.add_parser("report", help="one self-contained HTML page of a run: figures and metrics")
+    rep.add_argument("output", metavar="OUT", help="the output folder of a sparis reconstruct run")
+    rep.set_defaults(run=_cmd_report)
 
     exp = sub.add_parser("export", help="a bundle's views, cameras or prior points for other tools")
     exp.add_argument("output_or_bundle", metavar="OUT", help="an output folder (OUT/scene.zarr) or a bundle")

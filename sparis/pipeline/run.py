@@ -101,6 +101,9 @@ def reconstruct(
     values = read_metrics(bundle)
     metrics = {**values, "seconds": timings, "profile": options.profile}
     (output / "metrics.json").write_text(json.dumps(metrics, indent=1))
+    from sparis.metrics.figures import write_figures  # matplotlib: only once a run has finished
+
+    write_figures(bundle, output)
     return metrics
 
 

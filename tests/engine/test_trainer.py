@@ -236,6 +236,14 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
     for stage in NAMES[1:]:
         assert "config" in done.group[stage].attrs, stage
     assert done.group["mesh"].attrs["config"]["resolution"] == 64  # the smoke profile's
+    # the run's figures, and the report that embeds them (no link leaves the page)
+    for name in ("loss.png", "priors.png", "metrics.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main(["report", str(out)]) == 0
+    assert json.loads(capsys.readouterr().out)["report"].endswith("report.html")
+    page = (out / "report.html").read_text()
+    assert page.count("data:image/png;base64,") == 3 and "fscore" in page
+    assert "http://" not in page and "https://" not in page
     mesh = trimesh.load(out / "mesh.ply")
     assert len(mesh.faces) > 0
     # The mesh is in the input world frame: inside the toy room (a 2.4 m cube from the origin).
