@@ -1,5 +1,6 @@
 """Client of the Sparis job service."""
 
+from sparis_client.aio import AsyncClient, AsyncJob
 from sparis_client.client import Client, Job
 from sparis_client.errors import (
     ApiError,
@@ -17,6 +18,8 @@ from sparis_client.errors import (
 
 __all__ = [
     "ApiError",
+    "AsyncClient",
+    "AsyncJob",
     "Busy",
     "Client",
     "ClientError",

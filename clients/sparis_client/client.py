@@ -92,11 +92,9 @@ class Client:
                     raise TransportError(f"{method} {path}: {err}") from None
                 failure = err
             else:
-                status = response.status_code
-                retry = status in REFUSED_STATUS or (status in RETRY_STATUS and idempotent)
                 if not response.is_error:
                     return response
-                if not retry or attempt == self.retries:
+                if not retryable(response.status_code, idempotent) or attempt == self.retries:
                     raise _error(response)
                 failure = _error(response)
                 wait = max(wait, _retry_after(response))
@@ -300,6 +298,12 @@ class _Counted:
 
     def __getattr__(self, name: str) -> Any:  # seek, tell, name... of the file itself
         return getattr(self.fh, name)
+
+
+def retryable(status: int, idempotent: bool) -> bool:
+    """Whether an error answer may be sent again: nothing was done (429, 503), or the request is safe
+    to repeat and a proxy or a restarting server answered (502-504)."""
+    return status in REFUSED_STATUS or (status in RETRY_STATUS and idempotent)
 
 
 def _retry_after(response: httpx.Response) -> float:

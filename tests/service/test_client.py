@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import json
 import subprocess
 import sys
@@ -14,6 +15,7 @@ import httpx
 import pytest
 
 from sparis_client import (
+    AsyncClient,
     Busy,
     Client,
     ClientError,
@@ -159,3 +161,49 @@ def test_the_cli_list_in_a_pipe_that_closes_early(server):
     _, err = lister.communicate(timeout=60)
     assert json.loads(head.stdout)["status"] == "uploading"
     assert lister.returncode == 0 and b"Traceback" not in err, err.decode()
+
+
+def test_the_async_client_has_the_same_surface(server, tiny_dataset, tmp_path, monkeypatch):
+    sync_names = {n for n in dir(Client) if not n.startswith("_")} - {"close"}
+    assert sync_names - {n for n in dir(AsyncClient) if not n.startswith("_")} == set()
+
+    async def scenario() -> None:
+        seen: list[str] = []
+        async with AsyncClient(server.url) as client:
+            assert (await client.health())["status"] == "ok"
+            sent: list[int] = []
+            job = await client.submit(tiny_dataset.root, progress=lambda s, t: sent.append(s), parallel=2)
+            done = await job.wait(poll_s=0.05, on_status=lambda j: seen.append(j["status"]))
+            assert done["status"] == "succeeded" and seen[-1] == "succeeded"
+            total = sum(p.stat().st_size for p in Path(tiny_dataset.root).rglob("*") if p.is_file())
+            assert sent[-1] == total
+            events = [e async for e, _ in job.events()]
+            assert "log" in events and events[-1] == "job"
+            assert (await job.metrics())["fscore"] == 0.5
+            path = await job.download_mesh(tmp_path / "m.obj")
+            assert path.read_text().startswith("v ")
+            assert [j.id async for j in client.iter_jobs(page=1)] == [job.id]
+            with pytest.raises(InvalidInput):
+                await client.submit({"a.png": b"not an image"})
+            assert [j.id async for j in client.iter_jobs()] == [job.id]  # the refused one is gone
+
+    asyncio.run(scenario())
+
+    answers = iter([429, 201])
+    slept: list[float] = []
+
+    async def handler(request: httpx.Request) -> httpx.Response:
+        if next(answers) == 429:
+            return httpx.Response(429, headers={"Retry-After": "3"}, json={"code": "queue_full"})
+        return httpx.Response(201, json={"id": "j", "status": "uploading"})
+
+    async def fake_sleep(s: float) -> None:
+        slept.append(s)
+
+    monkeypatch.setattr("sparis_client.aio.asyncio.sleep", fake_sleep)
+
+    async def retried() -> dict:
+        async with AsyncClient("http://test", transport=httpx.MockTransport(handler)) as client:
+            return await client.json("POST", "/v1/jobs", json={}, idempotent=False)
+
+    assert asyncio.run(retried())["id"] == "j" and slept == [3.0]
