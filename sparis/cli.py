@@ -444,8 +444,29 @@ def _cmd_mesh(args: argparse.Namespace) -> int:
     if out.exists() and not args.overwrite:
         raise CliError(f"{out} exists; --overwrite replaces it, --output names another file")
     mesh = extract_world_mesh(bundle, recon)
+    info: dict = {}
+    if args.texture:
+        if args.format == "ply":
+            raise CliError("--texture needs --format obj (OBJ + MTL + PNG) or glb")
+        from sparis.mesh.texture import TextureConfig, bake, textured, unwrap
+
+        start = time.perf_counter()
+        cut, uv = unwrap(mesh)
+        views = bundle.sampling().selected.tolist()
+        images = [bundle.image(v) for v in views]
+        atlas, seen = bake(
+            cut, uv, images, bundle.K[views], bundle.c2w[views], TextureConfig(size=args.texture_size)
+        )
+        mesh = textured(cut, uv, atlas)
+        info = {
+            "texture": {
+                "size": args.texture_size,
+                "seen": round(seen, 4),
+                "seconds": round(time.perf_counter() - start, 1),
+            }
+        }
     export_mesh(mesh, out)
-    print(json.dumps({"output": str(out), "faces": len(mesh.faces)}))
+    print(json.dumps({"output": str(out), "faces": len(mesh.faces), **info}))
     return 0
 
 
@@ -619,6 +640,14 @@ def build_parser() -> argparse.ArgumentParser:
         "--output", default=None, help="mesh file (default: mesh-RESOLUTION.FORMAT beside the bundle)"
     )
     mesh.add_argument("--overwrite", action="store_true", help="replace the output file if it exists")
+    mesh.add_argument(
+        "--texture",
+        action="store_true",
+        help="obj/glb: a UV atlas (xatlas) baked from the input views instead of vertex colours (minutes)",
+    )
+    mesh.add_argument(
+        "--texture-size", type=_positive("--texture-size", 64), default=1024, help="atlas side, texels"
+    )
     mesh.add_argument("--device", default="auto", help="torch device (auto: cuda if available)")
     mesh.set_defaults(run=_cmd_mesh)
 

@@ -264,6 +264,16 @@ def test_reconstruct_cli_end_to_end_and_resume(tiny_dataset, tmp_path, capsys):
     assert "mesh-32.obj exists" in capsys.readouterr().err
     assert main(["mesh", str(out / "scene.zarr"), "--resolution", "32", "--format", "ply"]) == 0
     assert (out / "mesh.ply").read_bytes() == before and (out / "mesh-32.ply").exists()
+    # textured: a UV atlas baked from the views, as OBJ + MTL + PNG
+    bundle_path = str(out / "scene.zarr")
+    assert main(["mesh", bundle_path, "--resolution", "32", "--texture", "--output", str(out / "t.ply")]) == 2
+    assert "--texture needs" in capsys.readouterr().err
+    tex = ["mesh", bundle_path, "--resolution", "32", "--format", "obj", "--texture", "--texture-size", "128"]
+    assert main([*tex, "--output", str(out / "tex.obj")]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["texture"]["size"] == 128 and 0 < report["texture"]["seen"] <= 1
+    loaded = trimesh.load(out / "tex.obj", process=False)
+    assert isinstance(loaded.visual, trimesh.visual.TextureVisuals) and (out / "material.mtl").exists()
 
 
 def test_rendered_metrics_use_the_views_sampling_left_out(tiny_dataset, tmp_path):
