@@ -19,8 +19,8 @@ import trimesh
 
 from benchmarks.common import machine
 from sparis.data.bundle import Bundle
-from sparis.mesh.texture import TextureConfig, bake, psnr, render_texture, unwrap
 from sparis.metrics.visibility import hit_map
+from sparis.pipeline.texture import TextureConfig, bake, psnr, render_texture, unwrap
 
 
 def vertex_colour_render(mesh: trimesh.Trimesh, K, c2w, width: int, height: int):

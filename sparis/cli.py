@@ -448,7 +448,7 @@ def _cmd_mesh(args: argparse.Namespace) -> int:
     if args.texture:
         if args.format == "ply":
             raise CliError("--texture needs --format obj (OBJ + MTL + PNG) or glb")
-        from sparis.mesh.texture import TextureConfig, bake, textured, unwrap
+        from sparis.pipeline.texture import TextureConfig, bake, textured, unwrap
 
         start = time.perf_counter()
         cut, uv = unwrap(mesh)

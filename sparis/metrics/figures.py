@@ -18,7 +18,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from sparis.data.bundle import Bundle
-from sparis.priors.codec import read_priors
+from sparis.engine.checkpoint import is_trained, training_info
+from sparis.metrics.codec import read_metrics
+from sparis.priors.codec import has_priors, read_priors
 
 #: prior error colour scale, metres (the F-score threshold)
 ERROR_SCALE_M = 0.05
@@ -111,15 +113,13 @@ def write_figures(bundle: Bundle, out: Path) -> list[Path]:
     """``loss.png``, ``priors.png`` and ``metrics.png`` of a finished run into ``out``."""
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    attrs: Any = {s: bundle.group[s].attrs for s in ("training", "metrics") if bundle.is_complete(s)}
+    values = read_metrics(bundle)
     made = {
-        "loss.png": (lambda: loss_figure(list(attrs["training"]["history"])))
-        if bundle.is_complete("training")
+        "loss.png": (lambda: loss_figure(list(training_info(bundle)["history"])))
+        if is_trained(bundle)
         else None,
-        "priors.png": (lambda: priors_figure(bundle)) if bundle.is_complete("priors") else None,
-        "metrics.png": (lambda: metrics_figure(dict(attrs["metrics"]["values"])))
-        if bundle.is_complete("metrics")
-        else None,
+        "priors.png": (lambda: priors_figure(bundle)) if has_priors(bundle) else None,
+        "metrics.png": (lambda: metrics_figure(values)) if values else None,
     }
     for name, build in made.items():
         if build is None:

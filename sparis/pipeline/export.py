@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from sparis.data.bundle import Bundle
+from sparis.data.bundle import Bundle, BundleError
 from sparis.data.dataset import Dataset, Frame
 from sparis.data.formats.colmap import write_colmap
 from sparis.data.formats.nerfstudio import write_transforms
@@ -38,12 +38,12 @@ def export(bundle: Bundle, dest: Path, target: str, selected_only: bool = True) 
     if target not in TARGETS:
         raise ValueError(f"unknown export target {target!r}; targets are {', '.join(TARGETS)}")
     dest.mkdir(parents=True, exist_ok=True)
-    has_sampling = bundle.is_complete("sampling")
-    views = (
-        bundle.sampling().selected.tolist()
-        if selected_only and has_sampling
-        else list(range(bundle.num_views))
-    )
+    views = list(range(bundle.num_views))
+    if selected_only:
+        try:
+            views = bundle.sampling().selected.tolist()
+        except BundleError:  # not sampled yet: every view
+            pass
     if target == "pointcloud":
         from sparis.pipeline.priors import export_prior_points
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from sparis.mesh.texture import TextureConfig, bake, psnr, render_texture, texel_points, textured, unwrap
+from sparis.pipeline.texture import TextureConfig, bake, psnr, render_texture, texel_points, textured, unwrap
 
 K = np.array([[60.0, 0, 31.5], [0, 60.0, 23.5], [0, 0, 1]])
 
