@@ -141,10 +141,11 @@ def test_cli_priors_exports_points(room_bundle, tmp_path, capsys):
     # the poses stage ran: exact poses, so the refinement barely moves them (the room's views)
     refined = Bundle.open(room_bundle.url)
     assert refined.pose_info()["refined"] and refined.pose_info()["cameras"] == 20
+    assert refined.pose_info()["config"]["iterations"] == 15  # the stage records what it ran with
     assert np.abs(refined.c2w[:, :3, 3] - refined.input_c2w[:, :3, 3]).max() < 0.01
     assert main(["priors", room_bundle.url, "--matcher", "sift", "--no-refine-poses", "--json"]) == 0
     capsys.readouterr()
     kept = Bundle.open(room_bundle.url)
-    assert kept.pose_info() == {"refined": False} and np.array_equal(kept.c2w, kept.input_c2w)
+    assert kept.pose_info() == {"refined": False, "config": None} and np.array_equal(kept.c2w, kept.input_c2w)
     assert main(["priors", room_bundle.url, "--matcher", "onnx"]) == 2
     assert "--onnx-model" in capsys.readouterr().err
