@@ -329,12 +329,13 @@ def _cmd_config(args: argparse.Namespace) -> int:
 
 def _cmd_report(args: argparse.Namespace) -> int:
     from sparis.data.bundle import Bundle
-    from sparis.metrics.figures import report_html, write_figures
+    from sparis.metrics.figures import FIGURES, report_html, write_figures
 
     out = Path(args.output)
     if not (out / "scene.zarr").exists():
         raise CliError(f"{out}: no scene.zarr; give the --output folder of a sparis reconstruct run")
-    write_figures(Bundle.open(out / "scene.zarr"), out)
+    if not all((out / name).exists() for name in FIGURES):  # a run writes them; older runs did not
+        write_figures(Bundle.open(out / "scene.zarr"), out)
     print(json.dumps({"report": str(report_html(out))}))
     return 0
 

@@ -13,14 +13,16 @@ from typing import Any
 import httpx
 
 from sparis_client.client import (
-    MESH_FORMATS,
     TERMINAL,
     WAIT_TIMEOUT_S,
     Files,
+    JobState,
     _error,
     _parse_events,
     _retry_after,
-    _sha256,
+    _Sent,
+    mesh_format,
+    page_params,
     retryable,
 )
 from sparis_client.errors import (
@@ -100,18 +102,13 @@ class AsyncClient:
         return (await self.json("GET", "/v1/options"))["options"]
 
     async def jobs(self, status: str | None = None, limit: int = 50, offset: int = 0) -> list[AsyncJob]:
-        params: dict[str, Any] = {"limit": limit, "offset": offset, **({"status": status} if status else {})}
-        return [AsyncJob(self, j) for j in (await self.json("GET", "/v1/jobs", params=params))["jobs"]]
+        body = await self.json("GET", "/v1/jobs", params=page_params(status, limit, offset))
+        return [AsyncJob(self, j) for j in body["jobs"]]
 
     async def iter_jobs(self, status: str | None = None, page: int = 100) -> AsyncIterator[AsyncJob]:
         offset = 0
         while True:
-            params: dict[str, Any] = {
-                "limit": page,
-                "offset": offset,
-                **({"status": status} if status else {}),
-            }
-            body = await self.json("GET", "/v1/jobs", params=params)
+            body = await self.json("GET", "/v1/jobs", params=page_params(status, page, offset))
             for data in body["jobs"]:
                 yield AsyncJob(self, data)
             offset += len(body["jobs"])
@@ -172,40 +169,27 @@ class AsyncClient:
     ) -> None:
         have = {f["name"]: f["sha256"] for f in (await self.json("GET", f"/v1/jobs/{job_id}/files"))["files"]}
         sizes = {n: len(v) if isinstance(v, bytes) else Path(v).stat().st_size for n, v in files.items()}
-        total, sent = sum(sizes.values()), [0]
+        sent = _Sent(sum(sizes.values()), progress)
         gate = asyncio.Semaphore(max(1, parallel))
 
         async def put(name: str, value: bytes | str | Path) -> None:
             async with gate:
                 data = value if isinstance(value, bytes) else await asyncio.to_thread(Path(value).read_bytes)
-                digest = (
-                    hashlib.sha256(data).hexdigest() if isinstance(value, bytes) else _sha256(Path(value))
-                )
+                digest = hashlib.sha256(data).hexdigest()
                 if have.get(name) != digest:
                     headers = {"Content-SHA256": digest, "Content-Type": "application/octet-stream"}
                     await self.request(
                         "PUT", f"/v1/jobs/{job_id}/files/{name}", content=data, headers=headers
                     )
-                sent[0] += sizes[name]
-                if progress is not None:
-                    progress(sent[0], total)
+                sent.add(sizes[name])
 
         await asyncio.gather(*(put(n, v) for n, v in files.items()))
 
 
-class AsyncJob:
+class AsyncJob(JobState):
     """A job on the server for asyncio code; ``data`` is its last known state."""
 
-    def __init__(self, client: AsyncClient, data: dict):
-        self.client, self.data = client, data
-
-    @property
-    def id(self) -> str:
-        return str(self.data["id"])
-
-    @property
-    def status(self) -> str:
-        return str(self.data["status"])
+    client: AsyncClient
 
     def __repr__(self) -> str:
         return f"AsyncJob({self.id}, {self.status}, {self.data.get('stage')})"
@@ -283,10 +267,9 @@ class AsyncJob:
         return await self.client.json("GET", f"/v1/jobs/{self.id}/metrics")
 
     async def download_mesh(self, path: str | Path, format: str | None = None) -> Path:
-        fmt = (format or Path(path).suffix.lstrip(".") or "ply").lower()
-        if fmt not in MESH_FORMATS:
-            raise ClientError(f"{path}: no mesh format {fmt!r}; the server writes {', '.join(MESH_FORMATS)}")
-        return await self._download(f"/v1/jobs/{self.id}/mesh", Path(path), {"format": fmt})
+        return await self._download(
+            f"/v1/jobs/{self.id}/mesh", Path(path), {"format": mesh_format(path, format)}
+        )
 
     async def download_bundle(self, path: str | Path) -> Path:
         return await self._download(f"/v1/jobs/{self.id}/bundle", Path(path), None)

@@ -136,10 +136,7 @@ class Client:
                 return
 
     def _page(self, status: str | None, limit: int, offset: int) -> dict:
-        params: dict[str, Any] = {"limit": limit, "offset": offset}
-        if status:
-            params["status"] = status
-        return self.json("GET", "/v1/jobs", params=params)
+        return self.json("GET", "/v1/jobs", params=page_params(status, limit, offset))
 
     def job(self, job_id: str) -> Job:
         return Job(self, self.json("GET", f"/v1/jobs/{job_id}"))
@@ -300,6 +297,19 @@ class _Counted:
         return getattr(self.fh, name)
 
 
+def page_params(status: str | None, limit: int, offset: int) -> dict[str, Any]:
+    """The query of one page of ``GET /v1/jobs``."""
+    return {"limit": limit, "offset": offset, **({"status": status} if status else {})}
+
+
+def mesh_format(path: str | Path, format: str | None) -> str:
+    """``format``, else the file name's suffix, else PLY; a format the server does not write is refused."""
+    fmt = (format or Path(path).suffix.lstrip(".") or "ply").lower()
+    if fmt not in MESH_FORMATS:
+        raise ClientError(f"{path}: no mesh format {fmt!r}; the server writes {', '.join(MESH_FORMATS)}")
+    return fmt
+
+
 def retryable(status: int, idempotent: bool) -> bool:
     """Whether an error answer may be sent again: nothing was done (429, 503), or the request is safe
     to repeat and a proxy or a restarting server answered (502-504)."""
@@ -321,10 +331,10 @@ def _error(response: httpx.Response) -> ApiError:
     return from_response(response.status_code, body if isinstance(body, dict) else {})
 
 
-class Job:
-    """A job on the server; ``data`` is its last known state (``refresh()`` fetches it again)."""
+class JobState:
+    """What the sync and the async job share: the last known state ``data`` and its id and status."""
 
-    def __init__(self, client: Client, data: dict):
+    def __init__(self, client: Any, data: dict):
         self.client, self.data = client, data
 
     @property
@@ -334,6 +344,12 @@ class Job:
     @property
     def status(self) -> str:
         return str(self.data["status"])
+
+
+class Job(JobState):
+    """A job on the server; ``data`` is its last known state (``refresh()`` fetches it again)."""
+
+    client: Client
 
     def __repr__(self) -> str:
         return f"Job({self.id}, {self.status}, {self.data.get('stage')}, {self.data.get('progress', 0):.0%})"
@@ -423,9 +439,7 @@ class Job:
 
     def download_mesh(self, path: str | Path, format: str | None = None) -> Path:
         """The mesh as PLY, OBJ or GLB (``format``, else from the file name's suffix, else PLY)."""
-        fmt = (format or Path(path).suffix.lstrip(".") or "ply").lower()
-        if fmt not in MESH_FORMATS:
-            raise ClientError(f"{path}: no mesh format {fmt!r}; the server writes {', '.join(MESH_FORMATS)}")
+        fmt = mesh_format(path, format)
         return self._download(f"/v1/jobs/{self.id}/mesh", Path(path), params={"format": fmt})
 
     def download_bundle(self, path: str | Path) -> Path:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import functools
 import inspect
 import json
 import math
@@ -237,8 +238,10 @@ def table() -> list[dict[str, Any]]:
     return rows
 
 
+@functools.cache
 def load_table() -> dict[str, dict[str, Any]]:
-    """``config_fields.json`` by name: what the API and the CLI parser check overrides against."""
+    """``config_fields.json`` by name: what the API and the CLI parser check overrides against (read
+    once; not to be changed by callers)."""
     return {row["name"]: row for row in json.loads(TABLE.read_text())}
 
 
@@ -354,7 +357,7 @@ def read_file(path: Path) -> dict[str, Any]:
 def apply(config: JobConfig, overrides: dict[str, Any]) -> JobConfig:
     """``config`` with each dotted override set (checked first); parts switched off stay off unless
     one of their fields is set (then the part comes back with its defaults)."""
-    rows = {row["name"]: row for row in table()}
+    rows = load_table()  # the dataclasses' table, kept current by a test: no source parsing per job
     checked = check_overrides(overrides, rows)
     parts = {"sampling": config.sampling, "priors": config.priors, "recon": config.recon}
     for name, value in checked.items():

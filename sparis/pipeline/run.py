@@ -101,9 +101,10 @@ def reconstruct(
     values = read_metrics(bundle)
     metrics = {**values, "seconds": timings, "profile": options.profile}
     (output / "metrics.json").write_text(json.dumps(metrics, indent=1))
-    from sparis.metrics.figures import write_figures  # matplotlib: only once a run has finished
+    from sparis.metrics.figures import FIGURES, write_figures  # matplotlib: only once a run has finished
 
-    write_figures(bundle, output)
+    if timings or not all((output / name).exists() for name in FIGURES):  # a stage ran, or one is missing
+        write_figures(bundle, output)
     return metrics
 
 

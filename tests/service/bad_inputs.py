@@ -19,7 +19,7 @@ from tests.service.conftest import multipart
 Files = list[tuple[str, bytes]]
 
 
-def _zip(files, prefix="room/", method=zipfile.ZIP_DEFLATED) -> bytes:
+def zip_of(files, prefix="room/", method=zipfile.ZIP_DEFLATED) -> bytes:
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w", compression=method) as zf:
         for name, data in files:
@@ -27,19 +27,24 @@ def _zip(files, prefix="room/", method=zipfile.ZIP_DEFLATED) -> bytes:
     return buf.getvalue()
 
 
-def _tgz(files) -> bytes:
+def tgz_of(files, link: bool = False) -> bytes:
+    """A .tar.gz of (name, bytes); ``link`` adds a symlink member pointing out of the dataset."""
     buf = io.BytesIO()
     with tarfile.open(fileobj=buf, mode="w:gz") as tf:
         for name, data in files:
             info = tarfile.TarInfo(name)
             info.size = len(data)
             tf.addfile(info, io.BytesIO(data))
+        if link:
+            info = tarfile.TarInfo("images/evil.png")
+            info.type, info.linkname = tarfile.SYMTYPE, "/etc/passwd"
+            tf.addfile(info)
     return buf.getvalue()
 
 
 def _corrupt_member(files) -> bytes:
     """A zip whose last member's deflate stream is garbage (zlib error or bad CRC on read)."""
-    data = bytearray(_zip([*files, ("notes.txt", b"n" * 5000 + bytes(range(256)) * 40)]))
+    data = bytearray(zip_of([*files, ("notes.txt", b"n" * 5000 + bytes(range(256)) * 40)]))
     start = data.rfind(b"PK\x03\x04")
     name_len, extra_len = struct.unpack("<HH", data[start + 26 : start + 30])
     body = start + 30 + name_len + extra_len
@@ -49,7 +54,7 @@ def _corrupt_member(files) -> bytes:
 
 def _lying_sizes(files) -> bytes:
     """A zip whose member declares 1,000 bytes but holds 10 MB (sizes patched in both headers)."""
-    data = bytearray(_zip([*files, ("pad.bin", b"\0" * 10_000_000)]))
+    data = bytearray(zip_of([*files, ("pad.bin", b"\0" * 10_000_000)]))
     local = data.rfind(b"PK\x03\x04")
     data[local + 22 : local + 26] = struct.pack("<I", 1000)
     central = data.rfind(b"PK\x01\x02")
@@ -134,48 +139,48 @@ CORPUS: list[tuple[str, Callable[[Files], dict], int, str]] = [
     # archives
     ("zip member corrupt", lambda t: _archive("room.zip", _corrupt_member(t)), 400, "invalid_archive"),
     ("zip sizes lie (CRC)", lambda t: _archive("room.zip", _lying_sizes(t)), 400, "invalid_archive"),
-    ("tar.gz truncated", lambda t: _archive("room.tar.gz", _tgz(t)[:-200]), 400, "invalid_archive"),
+    ("tar.gz truncated", lambda t: _archive("room.tar.gz", tgz_of(t)[:-200]), 400, "invalid_archive"),
     (
         "tar.gz cut in half",
-        lambda t: _archive("room.tgz", _tgz(t)[: len(_tgz(t)) // 2]),
+        lambda t: _archive("room.tgz", tgz_of(t)[: len(tgz_of(t)) // 2]),
         400,
         "invalid_archive",
     ),
     ("not an archive", lambda t: _archive("room.zip", b"PK but not really"), 400, "invalid_archive"),
-    ("empty zip", lambda t: _archive("room.zip", _zip([])), 400, "invalid_archive"),
+    ("empty zip", lambda t: _archive("room.zip", zip_of([])), 400, "invalid_archive"),
     (
         "zip with ../",
-        lambda t: _archive("r.zip", _zip([*t, ("../../x.txt", b"x")], prefix="")),
+        lambda t: _archive("r.zip", zip_of([*t, ("../../x.txt", b"x")], prefix="")),
         400,
         "invalid_path",
     ),
     (
         "zip with an absolute name",
-        lambda t: _archive("r.zip", _zip([*t, ("/etc/x", b"x")], prefix="")),
+        lambda t: _archive("r.zip", zip_of([*t, ("/etc/x", b"x")], prefix="")),
         400,
         "invalid_path",
     ),
     (
         "archive component too long",
-        lambda t: _archive("r.zip", _zip([*t, ("b" * 240, b"x")])),
+        lambda t: _archive("r.zip", zip_of([*t, ("b" * 240, b"x")])),
         400,
         "invalid_path",
     ),
     (
         "file and folder (archive)",
-        lambda t: _archive("r.zip", _zip([*t, ("images", b"x")])),
+        lambda t: _archive("r.zip", zip_of([*t, ("images", b"x")])),
         400,
         "path_conflict",
     ),
     (
         "zip bomb",
-        lambda t: _archive("r.zip", _zip([*t, ("pad.bin", b"\0" * 20_000_000)])),
+        lambda t: _archive("r.zip", zip_of([*t, ("pad.bin", b"\0" * 20_000_000)])),
         413,
         "archive_bomb",
     ),
     (
         "archive and files together",
-        lambda t: {"files": [*multipart(t), ("archive", ("r.zip", _zip(t), "x"))]},
+        lambda t: {"files": [*multipart(t), ("archive", ("r.zip", zip_of(t), "x"))]},
         422,
         "invalid_part",
     ),

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import io
 import json
-import tarfile
 import time
 import zipfile
 
@@ -13,6 +12,7 @@ from PIL import Image
 
 from service.auth import hash_token
 from sparis.pipeline.stages import NAMES
+from tests.service.bad_inputs import tgz_of, zip_of
 from tests.service.conftest import make_settings, multipart, wait_for
 
 PROBLEM = "application/problem+json"
@@ -107,41 +107,19 @@ def test_resumable_upload_is_idempotent_and_checksummed(client, tiny_files):
     assert wait_for(client, jid)["status"] == "succeeded"
 
 
-def _zip(files, prefix="room/") -> bytes:
-    buf = io.BytesIO()
-    with zipfile.ZipFile(buf, "w") as zf:
-        for name, data in files:
-            zf.writestr(prefix + name, data)
-    return buf.getvalue()
-
-
 def test_archive_submission(client, tiny_files):
-    for archive, name in ((_zip(tiny_files), "room.zip"), (_tar(tiny_files), "room.tar.gz")):
+    for archive, name in ((zip_of(tiny_files), "room.zip"), (tgz_of(tiny_files), "room.tar.gz")):
         r = client.post("/v1/jobs", files=[("archive", (name, archive, "application/zip"))])
         assert r.status_code == 201, r.text
         assert wait_for(client, r.json()["id"])["status"] == "succeeded"
 
 
-def _tar(files, link=False) -> bytes:
-    buf = io.BytesIO()
-    with tarfile.open(fileobj=buf, mode="w:gz") as tf:
-        for name, data in files:
-            info = tarfile.TarInfo(name)
-            info.size = len(data)
-            tf.addfile(info, io.BytesIO(data))
-        if link:
-            info = tarfile.TarInfo("images/evil.png")
-            info.type, info.linkname = tarfile.SYMTYPE, "/etc/passwd"
-            tf.addfile(info)
-    return buf.getvalue()
-
-
 def test_archive_escapes_are_refused(client, tiny_files):
-    evil = _zip([*tiny_files, ("../../escape.txt", b"x")], prefix="")
+    evil = zip_of([*tiny_files, ("../../escape.txt", b"x")], prefix="")
     r = client.post("/v1/jobs", files=[("archive", ("evil.zip", evil, "application/zip"))])
     assert problem(r, 400, "invalid_path")["file"] == "../../escape.txt"
     r = client.post(
-        "/v1/jobs", files=[("archive", ("evil.tar.gz", _tar(tiny_files, link=True), "application/gzip"))]
+        "/v1/jobs", files=[("archive", ("evil.tar.gz", tgz_of(tiny_files, link=True), "application/gzip"))]
     )
     problem(r, 400, "invalid_archive")
     r = client.post("/v1/jobs", files=[("archive", ("x.zip", b"not an archive", "application/zip"))])
