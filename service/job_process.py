@@ -109,11 +109,32 @@ class JobContext:
         if self.sync is not None:  # between two steps of the stage: the bundle on disk is consistent
             self.sync.maybe()
 
+    def result(self, metrics: dict[str, Any]) -> None:
+        """Keep the headline of a finished run's metrics with the job (the list shows them)."""
+        self.store.set_result(self.job_id, headline(metrics))
+
     def done(self, stage: str, seconds: float) -> None:
         if self.sync is not None:  # the finished stage reaches the store before the job table says so
             self.sync.now()
         self.store.stage_done(self.job_id, stage, seconds)
         self.log(f"stage {stage} finished in {seconds:.1f} s")
+
+
+#: the metrics a job's ``result`` keeps
+HEADLINE = ("fscore", "precision", "recall", "accuracy", "completeness", "threshold")
+
+
+def headline(metrics: dict[str, Any]) -> dict[str, Any]:
+    """The few numbers of a run's metrics a job list shows (JSON-safe: an infinite distance is None)."""
+    out: dict[str, Any] = {}
+    for key in HEADLINE:
+        value = metrics.get(key)
+        if isinstance(value, (int, float)):
+            out[key] = round(float(value), 5) if abs(value) != float("inf") else None
+    faces = (metrics.get("mesh") or {}).get("faces", metrics.get("faces"))
+    if isinstance(faces, int):
+        out["faces"] = faces
+    return out
 
 
 def fetch_job(files: JobFiles, job_id: str) -> None:

@@ -58,7 +58,7 @@ class PipelineRunner:
                 Bundle.open(scene, mode="a").reset(ctx.from_stage)
                 ctx.log(f"restart from stage {ctx.from_stage}: it and later stages are redone")
                 ctx.store.clear_from_stage(ctx.job_id)
-            reconstruct(
+            metrics = reconstruct(
                 ctx.input_dir,
                 ctx.output_dir,
                 options,
@@ -71,6 +71,7 @@ class PipelineRunner:
             mesh = read_mesh(Bundle.open(scene))
             for fmt in MESH_FORMATS[1:]:
                 export_mesh(mesh, ctx.output_dir / f"mesh.{fmt}")
+            ctx.result(metrics)
         except Cancelled:
             raise JobCanceled("canceled") from None
         except SparisError as err:  # every failure a user can act on has its own code
@@ -116,6 +117,7 @@ class FakeRunner:
             finished.append(stage)
             marker.write_text(json.dumps(finished))
         _write_fake_outputs(ctx.output_dir)
+        ctx.result(json.loads((ctx.output_dir / "metrics.json").read_text()))
 
 
 def _write_fake_outputs(out: Path) -> None:

@@ -37,6 +37,11 @@ class Job(BaseModel):
     input: dict[str, Any] | None = Field(None, description="summary of the validated input")
     timings: dict[str, float] = Field(description="seconds per finished stage")
     error: JobError | None = None
+    result: dict[str, Any] | None = Field(
+        None,
+        description="headline metrics once the job has them: mesh faces, and with a GT mesh fscore, "
+        "precision, recall, accuracy, completeness (metres), threshold",
+    )
     waiting: str | None = Field(
         None,
         description="GET /v1/jobs/{id} only: why a job shows no progress (waiting for a slot, or its "

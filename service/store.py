@@ -87,6 +87,9 @@ MIGRATIONS: list[str] = [
     "ALTER TABLE jobs ADD COLUMN dispatched REAL",
     # 3: times the job's own process died; the retry limit counts these, not server restarts
     "ALTER TABLE jobs ADD COLUMN crashes INTEGER NOT NULL DEFAULT 0",
+    # 4: the headline metrics of a finished job (the list shows its F-score without opening files)
+    "ALTER TABLE jobs ADD COLUMN result TEXT",
+    "CREATE INDEX jobs_updated ON jobs (updated)",
 ]
 
 
@@ -225,6 +228,7 @@ class Job:
     started: float | None
     finished: float | None
     dispatched: float | None  #: when last handed to the distributed queue
+    result: dict[str, Any] | None  #: headline metrics once the metrics stage ran (None before)
 
     @classmethod
     def from_row(cls, row: dict) -> Job:
@@ -237,6 +241,7 @@ class Job:
             "status": Status(row["status"]),
             "options": json.loads(row["options"]),
             "input": json.loads(row["input"]) if row["input"] else None,
+            "result": json.loads(row["result"]) if row["result"] else None,
             "timings": json.loads(row["timings"]),
             "error": error,
             "cancel_requested": bool(row["cancel_requested"]),
@@ -310,6 +315,23 @@ class JobStore:
             (*params, limit, offset),
         )
         return _jobs(rows), int(total)
+
+    def updated_since(self, since: float, owner: str | None = None, limit: int = 200) -> list[Job]:
+        """Jobs changed after ``since`` (unix time), oldest change first: what a live list follows."""
+        where = "updated > ?"
+        params: list[Any] = [since]
+        if owner is not None:
+            where += " AND owner = ?"
+            params.append(owner)
+        rows = self.db.query(f"SELECT * FROM jobs WHERE {where} ORDER BY updated LIMIT ?", (*params, limit))
+        return _jobs(rows)
+
+    def set_result(self, job_id: str, result: dict[str, Any] | None) -> None:
+        with self.db.transaction() as cur:
+            cur.execute(
+                "UPDATE jobs SET result = ?, updated = ? WHERE id = ?",
+                (None if result is None else json.dumps(result), time.time(), job_id),
+            )
 
     def count(self, *statuses: str) -> int:
         marks = ", ".join("?" for _ in statuses)
@@ -497,7 +519,8 @@ class JobStore:
 
     def clear_from_stage(self, job_id: str) -> None:
         with self.db.transaction() as cur:
-            cur.execute("UPDATE jobs SET from_stage = NULL WHERE id = ?", (job_id,))
+            # a restart redoes the metrics stage at least: its result is not the job's any more
+            cur.execute("UPDATE jobs SET from_stage = NULL, result = NULL WHERE id = ?", (job_id,))
 
     def delete(self, job_id: str) -> None:
         with self.db.transaction() as cur:

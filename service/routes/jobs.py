@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import json
 import os
+import time
 import zipfile
 from pathlib import Path
 from typing import Annotated, Any
@@ -32,6 +33,8 @@ from service.store import Job as StoredJob
 
 # every job route may answer these; each route adds its own below
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], responses=responses(401, 403, 404, 422, 500))
+#: the caller's jobs as they change, in one stream (a job list follows it instead of polling)
+feed = APIRouter(prefix="/v1", tags=["jobs"], responses=responses(401, 422, 500))
 #: the largest offset or id a query may name: beyond SQL's 64-bit integers a query fails in the database
 MAX_INT = 2**53
 Caller = Annotated[Principal, Depends(principal)]
@@ -369,6 +372,46 @@ async def events(
                 return
             if await request.is_disconnected():
                 return
+            await asyncio.sleep(0.5)
+
+    return StreamingResponse(stream(), media_type="text/event-stream", headers={"Cache-Control": "no-cache"})
+
+
+@feed.get("/events", responses={200: {"content": {"text/event-stream": {}}}})
+async def job_feed(
+    request: Request,
+    jobs: JobsDep,
+    caller: Caller,
+    since: Annotated[
+        float, Query(ge=0, le=MAX_INT, description="unix time: only changes after it (default: now)")
+    ] = 0,
+) -> StreamingResponse:
+    """Server-sent events of every job the caller may see, as it changes: ``job`` (the job, as
+    ``GET /v1/jobs/{id}`` minus ``waiting``), its event id the job's ``updated`` time, so a reconnect
+    with ``Last-Event-ID`` (or ``since``) goes on from there. A ``ping`` comment every 15 s keeps
+    proxies from closing an idle stream. The first event, ``ready``, says from when (``since``).
+    Deleted jobs are not announced."""
+    store = jobs.store
+    owner = None if caller.admin else caller.owner
+    header = request.headers.get("last-event-id", "")
+    try:
+        cursor = max(since, float(header)) if header else since
+    except ValueError:  # not an id this server sent
+        cursor = since
+    cursor = cursor or time.time()
+
+    async def stream():
+        nonlocal cursor
+        quiet = time.monotonic()
+        yield f"event: ready\ndata: {json.dumps({'since': cursor})}\n\n"
+        while not await request.is_disconnected():
+            for job in await run_in_threadpool(store.updated_since, cursor, owner):
+                cursor = max(cursor, job.updated)
+                yield f"id: {job.updated!r}\nevent: job\ndata: {json.dumps(job_dict(job))}\n\n"
+                quiet = time.monotonic()
+            if time.monotonic() - quiet > 15:
+                quiet = time.monotonic()
+                yield ": ping\n\n"
             await asyncio.sleep(0.5)
 
     return StreamingResponse(stream(), media_type="text/event-stream", headers={"Cache-Control": "no-cache"})

@@ -14,6 +14,7 @@ down-sampling), so both meshes are compared at the same density whatever their t
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import trimesh
@@ -64,7 +65,7 @@ def nearest_brute_force(source: np.ndarray, target: np.ndarray) -> np.ndarray:
     return np.sqrt(((source[:, None, :] - target[None, :, :]) ** 2).sum(-1)).min(1)
 
 
-def point_metrics(pred: SurfacePoints, gt: SurfacePoints, threshold: float = 0.05) -> dict[str, float]:
+def point_metrics(pred: SurfacePoints, gt: SurfacePoints, threshold: float = 0.05) -> dict[str, Any]:
     """The metric family between two point sets (see the module docstring)."""
     if len(pred.points) == 0 or len(gt.points) == 0:
         return {
@@ -97,6 +98,23 @@ def point_metrics(pred: SurfacePoints, gt: SurfacePoints, threshold: float = 0.0
         "pred_points": len(pred.points),
         "gt_points": len(gt.points),
         "threshold": threshold,
+        "curve": pr_curve(d_pred, d_gt),
+    }
+
+
+#: thresholds of the precision/recall curve, metres (0.5 cm steps to 20 cm)
+CURVE_M = tuple(round(0.005 * i, 3) for i in range(1, 41))
+
+
+def pr_curve(d_pred: np.ndarray, d_gt: np.ndarray) -> dict[str, list[float]]:
+    """Precision and recall at each of :data:`CURVE_M`, from the distances :func:`point_metrics` takes
+    (so the curve passes through its values at its threshold)."""
+    pred, gt = np.sort(d_pred), np.sort(d_gt)
+    t = np.asarray(CURVE_M)
+    return {
+        "threshold_m": list(CURVE_M),
+        "precision": np.round(np.searchsorted(pred, t, side="left") / len(pred), 4).tolist(),
+        "recall": np.round(np.searchsorted(gt, t, side="left") / len(gt), 4).tolist(),
     }
 
 

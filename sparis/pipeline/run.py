@@ -16,6 +16,7 @@ from sparis.engine.trainer import Cancelled, Progress, resolve_device
 from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.mesh.codec import export_mesh, read_mesh
 from sparis.metrics.codec import read_metrics
+from sparis.pipeline import viewer
 from sparis.pipeline.configtree import ConfigError, JobConfig, apply
 from sparis.pipeline.options import JobOptions, OptionError
 from sparis.pipeline.stages import NAMES, STAGES, StageContext
@@ -86,7 +87,15 @@ def reconstruct(
         bundle = Bundle.open(url, mode="a")
     else:
         bundle = Bundle.create(url, stages=NAMES)
-    ctx = StageContext(bundle, Path(input_path), gt_mesh, sampling, priors, recon, progress, should_stop)
+    losses = viewer.LossLog(output)
+
+    def watched(p: Progress) -> None:
+        if p.stage == "training" and p.phase != "warm_start":
+            losses(p.iteration, p.total, p.losses, time.monotonic())
+        if progress:
+            progress(p)
+
+    ctx = StageContext(bundle, Path(input_path), gt_mesh, sampling, priors, recon, watched, should_stop)
     for stage in STAGES:
         if bundle.is_complete(stage.name):
             continue
@@ -94,9 +103,12 @@ def reconstruct(
             raise Cancelled(f"cancelled before stage {stage.name}")
         if started:
             started(stage.name)
+        viewer.forget_from(output, stage.name, NAMES, resumed=bundle.status(stage.name) == "running")
         start = time.perf_counter()
         result = stage.run(ctx)
+        viewer.write_after(bundle, output, stage.name)
         done(stage.name, start, result if isinstance(result, dict) else {})
+    viewer.write_missing(bundle, output)
     export_mesh(read_mesh(bundle), output / "mesh.ply")
     values = read_metrics(bundle)
     metrics = {**values, "seconds": timings, "profile": options.profile}
