@@ -13,7 +13,7 @@ from collections.abc import AsyncIterator
 from fastapi import FastAPI
 
 from service import __version__, errors
-from service.routes import jobs, system
+from service.routes import jobs, system, viewer, web
 from service.schemas import CreateRequest, Problem
 from service.settings import Settings
 from service.storage import StorageError
@@ -100,7 +100,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     errors.install(app)
     app.include_router(system.router)
     app.include_router(jobs.router)
-    app.state.api_routes = [*system.router.routes, *jobs.router.routes]
+    app.include_router(jobs.feed)
+    app.include_router(viewer.router)
+    app.state.api_routes = [
+        *system.router.routes,
+        *jobs.router.routes,
+        *jobs.feed.routes,
+        *viewer.router.routes,
+    ]
+    web.install(app)
     document = app.openapi
 
     def openapi() -> dict:  # the error bodies' schema, which the routes' responses refer to
