@@ -10,7 +10,7 @@ from pathlib import Path
 
 from service.job_process import JobCanceled, JobContext, JobFailed
 from service.store import STAGES
-from service.uploads import dataset_path, model_path
+from service.uploads import dataset_path, model_path, scrub
 
 MESH_FORMATS = ("ply", "obj", "glb")
 
@@ -76,7 +76,8 @@ class PipelineRunner:
             raise JobCanceled("canceled") from None
         except SparisError as err:  # every failure a user can act on has its own code
             file = dataset_path(err.file, ctx.input_dir) if err.file else None
-            raise JobFailed(err.code, err.message, field=err.field, file=file) from None
+            message = scrub(err.message, ctx.input_dir)
+            raise JobFailed(err.code, message, field=err.field, file=file) from None
 
 
 class FakeRunner:

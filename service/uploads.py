@@ -331,9 +331,8 @@ def validate_dataset(input_dir: Path, settings: Settings) -> dict:
     from sparis.data.readers import check_frame_maps, load_mesh, read_image
 
     def problem(err: DatasetError, status: int = 422) -> ApiError:
-        return ApiError(
-            status, err.code, err.message, field=err.field, file=dataset_path(err.file, input_dir)
-        )
+        message = scrub(err.message, input_dir)
+        return ApiError(status, err.code, message, field=err.field, file=dataset_path(err.file, input_dir))
 
     try:
         name = detect_format(input_dir)
@@ -370,6 +369,13 @@ def validate_dataset(input_dir: Path, settings: Settings) -> dict:
         "depth": all(f.depth is not None for f in dataset.frames),
         "normals": all(f.normal is not None for f in dataset.frames),
     }
+
+
+def scrub(message: str, root: Path) -> str:
+    """A message with the server's own folders taken out: paths read relative to the dataset."""
+    for prefix in {f"{root.resolve()}/", f"{root}/"}:
+        message = message.replace(prefix, "")
+    return message
 
 
 def validate_mesh(path: Path) -> dict:

@@ -274,6 +274,16 @@ class AsyncJob(JobState):
     async def download_bundle(self, path: str | Path) -> Path:
         return await self._download(f"/v1/jobs/{self.id}/bundle", Path(path), None)
 
+    async def viewer(self, what: str) -> dict:
+        """``cameras``, ``priors``, ``priors/points``, ``losses`` or ``views/N/priors`` of the job."""
+        return await self.client.json("GET", f"/v1/jobs/{self.id}/{what}")
+
+    async def download_view_image(self, view: int, path: str | Path) -> Path:
+        return await self._download(f"/v1/jobs/{self.id}/views/{view}/image", Path(path), None)
+
+    async def download_error_mesh(self, path: str | Path) -> Path:
+        return await self._download(f"/v1/jobs/{self.id}/mesh/error", Path(path), None)
+
     async def _download(self, url: str, path: Path, params: dict | None) -> Path:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f".{path.name}.part")

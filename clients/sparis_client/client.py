@@ -445,6 +445,19 @@ class Job(JobState):
     def download_bundle(self, path: str | Path) -> Path:
         return self._download(f"/v1/jobs/{self.id}/bundle", Path(path))
 
+    # what a viewer shows (each once its stage has finished; docs/web.md)
+
+    def viewer(self, what: str) -> dict:
+        """``cameras``, ``priors``, ``priors/points``, ``losses`` or ``views/N/priors`` of the job."""
+        return self.client.json("GET", f"/v1/jobs/{self.id}/{what}")
+
+    def download_view_image(self, view: int, path: str | Path) -> Path:
+        return self._download(f"/v1/jobs/{self.id}/views/{view}/image", Path(path))
+
+    def download_error_mesh(self, path: str | Path) -> Path:
+        """With a GT mesh: the mesh coloured by its distance to it (PLY, 0..5 cm green to red)."""
+        return self._download(f"/v1/jobs/{self.id}/mesh/error", Path(path))
+
     def _download(self, url: str, path: Path, params: dict | None = None) -> Path:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f".{path.name}.part")

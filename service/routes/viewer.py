@@ -85,6 +85,8 @@ def losses(jobs: JobsDep, job: OwnedJob) -> JSONResponse:
         return JSONResponse({**body, "final": True})
     live = out / "losses.jsonl"
     if not live.exists():
+        if job.status == Status.RUNNING and job.stage == "training":  # before its first logged step
+            return JSONResponse({"history": [], "final": False})
         raise ApiError(404, "result_missing", "losses are logged once stage training has started")
     history = []
     for line in live.read_text().splitlines():

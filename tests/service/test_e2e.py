@@ -29,6 +29,13 @@ def test_real_pipeline_through_the_client(server_factory, tiny_dataset, tiny_sce
         mesh_path = job.download_mesh(tmp_path / "mesh.ply")
         metrics = job.metrics()
         bundle = job.download_bundle(tmp_path / "scene.zip")
+        cameras, priors = job.viewer("cameras"), job.viewer("priors")
+        points, losses = job.viewer("priors/points"), job.viewer("losses")
+        first = priors["views"][0]["view"]
+        pixels = job.viewer(f"views/{first}/priors")
+        image = job.download_view_image(first, tmp_path / "view.jpg")
+        error_mesh = job.download_error_mesh(tmp_path / "error.ply")
+        result = job.refresh()["result"]
     mesh = trimesh.load(mesh_path, process=False)
     assert len(mesh.faces) > 0
     gt = trimesh.load(Path(tiny_dataset.root) / "gt_mesh.ply", process=False)
@@ -42,6 +49,22 @@ def test_real_pipeline_through_the_client(server_factory, tiny_dataset, tiny_sce
     assert {"fscore", "precision", "recall", "accuracy", "completeness"} <= set(metrics)
     assert metrics["mesh"]["faces"] == len(mesh.faces)
     assert bundle.stat().st_size > 0
+    # what a viewer reads: the cameras (poses in use), the priors per view and as points, the losses
+    assert len(cameras["views"]) == 4 and all(v["selected"] for v in cameras["views"])
+    assert np.asarray(cameras["views"][0]["c2w"]).shape == (4, 4)
+    assert len(priors["views"]) == 4 and priors["has_gt_depth"]
+    assert sum(v["triangulated"] + v["plane"] for v in priors["views"]) == points["total"]
+    assert len(points["xyz"]) == 3 * len(points["view"]) == 3 * min(points["total"], 20000)
+    assert len(pixels["u"]) == priors["views"][0]["triangulated"] + priors["views"][0]["plane"]
+    assert losses["final"] and losses["history"][-1]["iteration"] == 150
+    assert image.read_bytes()[:2] == b"\xff\xd8"  # JPEG
+    coloured = trimesh.load(error_mesh, process=False)
+    assert len(coloured.faces) == len(mesh.faces) and coloured.visual.vertex_colors.shape[0] > 0
+    assert result["fscore"] == round(metrics["fscore"], 5) and result["faces"] == len(mesh.faces)
+    # the precision/recall curve passes through the F-score's threshold
+    curve = metrics["curve"]
+    at = curve["threshold_m"].index(metrics["threshold"])
+    assert abs(curve["precision"][at] - metrics["precision"]) < 1e-3
 
 
 def test_kill_9_mid_training_then_restart_completes_the_job(server_factory, tiny_dataset):

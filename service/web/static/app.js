@@ -1,7 +1,9 @@
 // The Sparis page: #/ (jobs), #/submit, #/jobs/ID. Everything comes from the /v1 API (docs/web.md).
 import { api, stream, download, blobUrl, token, onAuthNeeded, ApiError } from "./api.js";
 import { lineChart, legend } from "./charts.js";
-import { SceneView, rampColour, certaintyColour } from "./viewer3d.js";
+// the 3D view (and three.js, most of the page's bytes) loads with the first job page, not before
+const viewer3d = () => import("./viewer3d.js");
+let SceneView, rampColour, certaintyColour;
 import { fromDrop, fromInput, unpack, uploadAll, stripRoot, ARCHIVE } from "./upload.js";
 
 // the statuses of the API's Job schema, in the order a job meets them
@@ -26,6 +28,7 @@ function duration(s) {
 }
 const age = (t) => duration(Date.now() / 1000 - t);
 const pct = (x) => `${Math.round((x || 0) * 100)} %`;
+const width = (x) => `${(Math.min(Math.max(x || 0, 0), 1) * 100).toFixed(1)}%`; // a CSS length
 const num = (x, d = 3) => (x === null || x === undefined ? "" : Number(x).toFixed(d));
 
 function problemBox(err) {
@@ -74,18 +77,23 @@ function setupToken() {
 function actions(job) {
   const out = [];
   if (ACTIVE.includes(job.status) && !job.cancel_requested) out.push(`<button data-act="cancel">Cancel</button>`);
-  if (["succeeded", "failed", "canceled"].includes(job.status)) {
-    const stages = (optionList?.stages || []).map((s) => `<option>${s}</option>`).join("");
-    out.push(
-      `<select data-stage aria-label="restart from stage"><option value="">resume</option>${stages}</select><button data-act="restart">Restart</button>`,
-    );
-  }
+  if (["succeeded", "failed", "canceled"].includes(job.status)) out.push(`<button data-act="restart-menu">Restart…</button>`);
   if (job.status !== "running") out.push(`<button data-act="delete" class="danger">Delete</button>`);
   return out.join(" ");
 }
 
+// "Restart…" opens the choice of stage in place (a list of 50 jobs draws no 50 menus up front)
+function restartMenu(button) {
+  const stages = (optionList?.stages || []).map((s) => `<option value="${s}">from ${s}</option>`).join("");
+  const menu = h(`<span><select data-stage aria-label="restart from stage"><option value="">resume</option>${stages}</select>
+    <button data-act="restart">Restart</button></span>`);
+  button.replaceWith(menu);
+  menu.querySelector("select").focus();
+}
+
 async function act(job, button, after) {
   const kind = button.dataset.act;
+  if (kind === "restart-menu") return restartMenu(button);
   try {
     if (kind === "cancel") await api(`/v1/jobs/${job.id}/cancel`, { method: "POST" });
     if (kind === "delete") {
@@ -116,7 +124,7 @@ function jobRow(job) {
     <td><a href="#/jobs/${job.id}" class="mono">${job.id.slice(0, 12)}</a></td>
     <td>${statusBadge(job)}</td>
     <td>${esc(job.stage || "")}</td>
-    <td><div class="bar" title="${pct(job.progress)}"><i style="width:${pct(job.progress)}"></i></div><small>${pct(job.progress)}</small></td>
+    <td><div class="bar" title="${pct(job.progress)}"><i style="width:${width(job.progress)}"></i></div><small>${pct(job.progress)}</small></td>
     <td>${job.status === "running" ? duration(job.eta_s) : ""}</td>
     <td title="${new Date(job.created * 1000).toLocaleString()}">${age(job.created)}</td>
     <td class="num">${views}</td>
@@ -143,7 +151,7 @@ async function listPage(params) {
   let reloadTimer = null;
   const load = async () => {
     const q = new URLSearchParams({ limit: PAGE, offset, ...(status && { status }) });
-    const page = await api(`/v1/jobs?${q}`);
+    const [page] = await Promise.all([api(`/v1/jobs?${q}`), ready]); // side by side with the options
     jobs.clear();
     page.jobs.forEach((j) => jobs.set(j.id, j));
     body.innerHTML = page.jobs.map(jobRow).join("");
@@ -232,6 +240,7 @@ function readOptions(form) {
 }
 
 async function submitPage() {
+  await ready;
   main.innerHTML = `<section><h1>New job</h1>
     <div id="drop" class="drop" tabindex="0">
       <p><b>Drop a dataset folder or an archive here</b> (images and poses in any supported format:
@@ -298,13 +307,23 @@ async function submitPage() {
       await uploadAll(jobId, all, {
         signal: controller.signal,
         onProgress: (sent, total) => {
-          bar.style.width = pct(sent / (total || 1));
+          bar.style.width = width(sent / (total || 1));
           const rate = sent / Math.max((performance.now() - started) / 1000, 0.001);
           text.textContent = `${(sent / 1e6).toFixed(1)} of ${(total / 1e6).toFixed(1)} MB (${(rate / 1e6).toFixed(1)} MB/s)`;
         },
       });
       text.textContent = "Checking the dataset…";
-      await api(`/v1/jobs/${jobId}/commit`, { method: "POST" });
+      try {
+        await api(`/v1/jobs/${jobId}/commit`, { method: "POST" });
+      } catch (err) {
+        if (err.status >= 400 && err.status < 500 && err.status !== 429) {
+          // the dataset is refused: its upload goes (nothing was accepted); fix it and submit again
+          await api(`/v1/jobs/${jobId}`, { method: "DELETE" }).catch(() => {});
+          jobId = null;
+          text.textContent = "Refused: nothing was kept.";
+        }
+        throw err;
+      }
       location.hash = `#/jobs/${jobId}`;
     } catch (err) {
       if (err.name === "AbortError") return;
@@ -356,6 +375,7 @@ function metricsTable(m) {
 }
 
 async function jobPage(id) {
+  [{ SceneView, rampColour, certaintyColour }] = await Promise.all([viewer3d(), ready]);
   main.innerHTML = `<section class="job"><div class="toolbar"><h1 class="mono">${esc(id)}</h1><span id="badge"></span>
       <span class="spacer"></span><span id="acts" class="actions"></span></div>
     <div id="summary"></div><div id="error"></div>
@@ -365,7 +385,7 @@ async function jobPage(id) {
     <div class="viewer-tools"><label><input type="checkbox" id="show-mesh" checked> mesh</label>
       <label><input type="checkbox" id="show-error"> coloured by error</label>
       <label><input type="checkbox" id="show-cameras" checked> cameras</label>
-      <label><input type="checkbox" id="show-points"> prior points</label>
+      <label><input type="checkbox" id="show-points" checked> prior points</label>
       <button id="reframe">Reset view</button><span id="scene-note" class="muted"></span>
       <span id="error-legend" class="ramp error" hidden><span>0</span><i></i><span>≥5 cm</span></span></div>
     <div id="scene" class="scene"></div>
@@ -414,7 +434,7 @@ async function jobPage(id) {
       ["options", `<code>${esc(JSON.stringify(job.options))}</code>`],
     ].filter(Boolean);
     $("#summary").innerHTML =
-      `<div class="bar big"><i style="width:${pct(job.progress)}"></i></div><dl class="facts">` +
+      `<div class="bar big"><i style="width:${width(job.progress)}"></i></div><dl class="facts">` +
       facts.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join("") +
       "</dl>";
     $("#error").innerHTML = job.error ? problemBox({ ...job.error, message: job.error.message }) : "";
@@ -511,45 +531,50 @@ async function jobPage(id) {
     select.addEventListener("change", () => (draws.forEach((d) => d()), legendFor()));
   };
 
+  // each artefact is asked for once the stage that writes it has finished (job.timings), never before
   const refresh = async () => {
     renderHead();
-    await tryLoad("cameras", async () => {
-      const cams = await api(`/v1/jobs/${id}/cameras`, { signal });
-      scene().addCameras(cams);
-      scene().show("cameras", $("#show-cameras").checked);
-      if (!loaded.has("mesh")) scene().frame();
-      $("#scene-note").textContent = `${cams.views.filter((v) => v.selected).length} of ${cams.views.length} views selected (orange)`;
-    });
-    await tryLoad("points", async () => {
-      const points = await api(`/v1/jobs/${id}/priors/points`, { signal });
-      scene().addPoints(points, !!points.error);
-      scene().show("points", $("#show-points").checked);
-      if (!loaded.has("mesh")) scene().frame();
-    });
-    await tryLoad("views", loadViews);
-    if (job.stage === "training" || job.timings.training !== undefined) {
-      const now = performance.now();
-      if (!loaded.has("losses") && now - lossTimer > 2000) {
-        lossTimer = now;
-        await tryLoad("losses", loadLosses);
-      }
+    const done = (stage) => job.timings[stage] !== undefined;
+    if (done("sampling"))
+      await tryLoad("cameras", async () => {
+        const cams = await api(`/v1/jobs/${id}/cameras`, { signal });
+        scene().addCameras(cams);
+        scene().show("cameras", $("#show-cameras").checked);
+        if (!loaded.has("mesh")) scene().frame();
+        $("#scene-note").textContent = `${cams.views.filter((v) => v.selected).length} of ${cams.views.length} views selected (orange)`;
+      });
+    if (done("priors")) {
+      await tryLoad("points", async () => {
+        const points = await api(`/v1/jobs/${id}/priors/points`, { signal });
+        scene().addPoints(points, !!points.error);
+        scene().show("points", $("#show-points").checked);
+        if (!loaded.has("mesh")) scene().frame();
+      });
+      await tryLoad("views", loadViews);
+    }
+    const now = performance.now();
+    if ((job.stage === "training" || done("training")) && !loaded.has("losses") && (done("training") || now - lossTimer > 2000)) {
+      lossTimer = now;
+      await tryLoad("losses", loadLosses);
     }
     if (job.status === "succeeded") {
       await tryLoad("mesh", async () => {
         const buffer = await (await api(`/v1/jobs/${id}/mesh?format=ply`, { raw: true, signal })).arrayBuffer();
         const n = scene().addMesh("mesh", buffer);
+        if (!pointsTouched) $("#show-points").checked = false; // the mesh says more than its priors
+        layerToggles();
         scene().frame();
         $("#scene-note").textContent += ` · mesh ${n} vertices`;
       });
-      await tryLoad("error", async () => {
-        const buffer = await (await api(`/v1/jobs/${id}/mesh/error`, { raw: true, signal })).arrayBuffer();
-        scene().addMesh("error", buffer);
-        scene().show("error", false);
-        renderHead();
-      });
+      if (job.result?.fscore !== undefined) // a GT mesh was given: the metrics stage coloured the mesh by error
+        await tryLoad("error", async () => {
+          const buffer = await (await api(`/v1/jobs/${id}/mesh/error`, { raw: true, signal })).arrayBuffer();
+          scene().addMesh("error", buffer);
+          scene().show("error", false);
+        });
+      renderHead(); // its downloads list the error mesh once it is there
       $("#show-error").disabled = !loaded.has("error");
       await tryLoad("metrics", loadMetrics);
-      await tryLoad("losses", loadLosses);
     }
   };
   $("#show-error").disabled = true;
@@ -562,6 +587,8 @@ async function jobPage(id) {
     view.show("points", $("#show-points").checked);
     $("#error-legend").hidden = !byError;
   };
+  let pointsTouched = false;
+  $("#show-points").addEventListener("change", () => (pointsTouched = true));
   for (const el of ["#show-mesh", "#show-error", "#show-cameras", "#show-points"]) $(el).addEventListener("change", layerToggles);
   $("#reframe").addEventListener("click", () => view && view.frame());
   main.addEventListener("click", (e) => {
@@ -635,15 +662,15 @@ async function route() {
   }
 }
 
+let ready = null; // the server's info and options, asked for once, beside the first page's own data
+
 async function start() {
-  try {
-    [info, optionList] = await Promise.all([api("/v1/info"), api("/v1/options")]);
-  } catch (err) {
-    if (err.status !== 401) main.innerHTML = `<section>${problemBox(err)}</section>`;
-    return;
-  }
-  document.getElementById("server").textContent = `Sparis ${info.version} · ${info.executor} · ${info.running} running, ${info.queued} queued`;
-  document.getElementById("forget").hidden = !info.auth;
+  ready = Promise.all([api("/v1/info"), api("/v1/options")]).then(([i, o]) => {
+    [info, optionList] = [i, o];
+    document.getElementById("server").textContent = `Sparis ${info.version} · ${info.executor} · ${info.running} running, ${info.queued} queued`;
+    document.getElementById("forget").hidden = !info.auth;
+  });
+  ready.catch(() => {}); // a 401 opens the token dialog; the page reports the rest
   route();
 }
 

@@ -175,13 +175,16 @@ export class SceneView {
     const geometry = new BufferGeometry();
     geometry.setAttribute("position", new Float32BufferAttribute(points.xyz, 3));
     geometry.setAttribute("color", new Float32BufferAttribute(col, 3));
-    const size = (this.bounds()?.getSize(new Vector3()).length() || 3) * 0.004;
+    this.pointBox = robustBox(points.xyz); // a few stray far priors must not set the view
+    const size = this.pointBox.getSize(new Vector3()).length() * 0.004 || 0.01;
     this.set("points", new Points(geometry, new PointsMaterial({ size, vertexColors: true })));
   }
 
+  // what the view frames: the mesh once there is one, else the bulk of the prior points
   bounds() {
     const box = new Box3();
-    for (const name of ["mesh", "error", "points"]) if (this.layers[name]) box.expandByObject(this.layers[name]);
+    for (const name of ["mesh", "error"]) if (this.layers[name]) box.expandByObject(this.layers[name]);
+    if (box.isEmpty() && this.pointBox) box.copy(this.pointBox);
     return box.isEmpty() ? null : box;
   }
 
@@ -190,9 +193,12 @@ export class SceneView {
     const box = this.bounds() || (this.layers.cameras ? new Box3().setFromObject(this.layers.cameras) : null);
     if (!box) return;
     const sphere = box.getBoundingSphere(new Sphere());
-    const dir = new Vector3(1, -1.4, 0.9).normalize();
-    dir.add(this.camera.up.clone().multiplyScalar(0.8)).normalize();
-    this.camera.position.copy(sphere.center).addScaledVector(dir, sphere.radius * 2.4);
+    // from the side, 35 degrees above the horizon of the cameras' up
+    const up = this.camera.up.clone().normalize();
+    const side = new Vector3(1, -1.4, 0.3);
+    side.addScaledVector(up, -side.dot(up)).normalize();
+    const dir = side.multiplyScalar(Math.cos(0.61)).addScaledVector(up, Math.sin(0.61));
+    this.camera.position.copy(sphere.center).addScaledVector(dir, sphere.radius * 1.7);
     this.camera.near = sphere.radius / 100;
     this.camera.far = sphere.radius * 100;
     this.camera.updateProjectionMatrix();
@@ -200,6 +206,17 @@ export class SceneView {
     this.controls.update();
     this.render();
   }
+}
+
+// the box of the 2nd to 98th percentile of flat x, y, z values
+function robustBox(xyz) {
+  const n = xyz.length / 3;
+  const axis = (k) => {
+    const v = Float32Array.from({ length: n }, (_, i) => xyz[3 * i + k]).sort();
+    return [v[Math.floor(0.02 * (n - 1))], v[Math.ceil(0.98 * (n - 1))]];
+  };
+  const [x, y, z] = [0, 1, 2].map(axis);
+  return n ? new Box3(new Vector3(x[0], y[0], z[0]), new Vector3(x[1], y[1], z[1])) : new Box3();
 }
 
 function centre(m) {
