@@ -78,3 +78,11 @@ def test_the_feed_shows_each_token_only_its_own_jobs(make_client, tiny_files):
     with client.stream("GET", "/v1/events", params={"since": since}, headers=bob) as stream:
         first = [line for _, line in zip(range(2), stream.iter_lines(), strict=False)]
     assert first[0] == "event: ready"  # and nothing of alice's job came first
+
+
+def test_a_refusal_names_the_dataset_file_not_the_servers_folder(client, tiny_files):
+    broken = [(n, b"not a png" if n == "images/0001.png" else d) for n, d in tiny_files]
+    body = problem(submit(client, broken), 422, "unreadable_image")
+    assert body["file"] == "images/0001.png"
+    data_dir = str(client.app.state.settings.data_dir)
+    assert data_dir not in body["detail"] and "/jobs/" not in body["detail"]

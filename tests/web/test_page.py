@@ -207,3 +207,31 @@ def test_with_tokens_the_page_asks_for_one_keeps_it_in_the_tab_and_shows_only_it
     expect(page.locator(f"tr[data-id='{other.id}']")).to_have_count(0)
     assert w.foreign() == [] and w.errors == []
     assert {status for status, _ in w.refused} == {401}  # before the token, and the wrong one
+
+
+def test_a_dropped_upload_resumes_where_it_stopped(server_factory, watched, tiny_dataset):
+    server = server_factory()
+    w = watched(server.url)
+    page = w.page
+    page.goto(f"{server.url}/#/submit")
+    page.wait_for_selector("#opt-profile")
+    page.set_input_files("#folder", str(tiny_dataset.root))
+    page.select_option("#opt-profile", "smoke")
+    # one file's every try fails as a dropped connection would (the page retries it, then gives up)
+    page.route("**/files/images/0002.png", lambda route: route.abort("connectionreset"))
+    page.click("#send")
+    resume = page.locator("#resume")
+    expect(resume).to_be_visible(timeout=30_000)
+    expect(page.locator("#upload-text")).to_contain_text("connection lost")
+    with Client(server.url) as client:
+        (job,) = client.jobs(status="uploading")
+        arrived = {f["name"] for f in job.files()}
+    assert "images/0002.png" not in arrived and "images/0001.png" in arrived
+    page.unroute("**/files/images/0002.png")
+    sent: list[str] = []
+    page.on("request", lambda r: sent.append(r.url) if r.method == "PUT" else None)
+    resume.click()
+    page.wait_for_url(re.compile(rf".*#/jobs/{job.id}$"), timeout=30_000)
+    assert [u.rsplit("/files/", 1)[1] for u in sent] == ["images/0002.png"]  # only what was missing
+    page.locator("#acts button[data-act='cancel']").click()
+    watch_status(page, "canceled", timeout=60)
