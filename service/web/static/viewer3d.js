@@ -6,7 +6,7 @@ import {
   BufferGeometry,
   Color,
   DirectionalLight,
-  DoubleSide,
+  FrontSide,
   Float32BufferAttribute,
   HemisphereLight,
   LineBasicMaterial,
@@ -106,11 +106,17 @@ export class SceneView {
   addMesh(name, buffer) {
     const geometry = new PLYLoader().parse(buffer);
     geometry.computeVertexNormals();
-    const coloured = !!geometry.getAttribute("color");
+    const colour = geometry.getAttribute("color");
+    const coloured = !!colour;
+    if (coloured) {
+      // PLY colours are sRGB; three.js shades in linear light
+      const c = colour.array;
+      for (let i = 0; i < c.length; i++) c[i] = c[i] <= 0.04045 ? c[i] / 12.92 : ((c[i] + 0.055) / 1.055) ** 2.4;
+    }
     const material = new MeshStandardMaterial({
       vertexColors: coloured,
       color: coloured ? 0xffffff : 0xb8c4d6,
-      side: DoubleSide,
+      side: FrontSide, // a room seen from outside: its near walls face away and drop out (a dollhouse view)
       roughness: 0.85,
       metalness: 0,
     });
