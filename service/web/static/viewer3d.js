@@ -55,13 +55,14 @@ export class SceneView {
     this.scene.background = new Color(0xf4f5f7);
     this.camera = new PerspectiveCamera(50, 1, 0.01, 1000);
     // preserveDrawingBuffer: a screenshot (and the tests) can read what was drawn
-    this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // a logarithmic depth buffer: a wall's two sides, centimetres apart, must not fight at room scale
+    this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, logarithmicDepthBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     container.append(this.renderer.domElement);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener("change", () => this.render());
-    this.scene.add(new HemisphereLight(0xffffff, 0x667788, 1.6));
-    this.scene.add(new AmbientLight(0xffffff, 0.4));
+    this.scene.add(new HemisphereLight(0xffffff, 0x667788, 2.0));
+    this.scene.add(new AmbientLight(0xffffff, 0.6));
     const sun = new DirectionalLight(0xffffff, 1.2);
     sun.position.set(1, 2, 3);
     this.camera.add(sun);
@@ -106,13 +107,7 @@ export class SceneView {
   addMesh(name, buffer) {
     const geometry = new PLYLoader().parse(buffer);
     geometry.computeVertexNormals();
-    const colour = geometry.getAttribute("color");
-    const coloured = !!colour;
-    if (coloured) {
-      // PLY colours are sRGB; three.js shades in linear light
-      const c = colour.array;
-      for (let i = 0; i < c.length; i++) c[i] = c[i] <= 0.04045 ? c[i] / 12.92 : ((c[i] + 0.055) / 1.055) ** 2.4;
-    }
+    const coloured = !!geometry.getAttribute("color"); // PLYLoader turns PLY's sRGB into linear
     const material = new MeshStandardMaterial({
       vertexColors: coloured,
       color: coloured ? 0xffffff : 0xb8c4d6,
@@ -205,8 +200,8 @@ export class SceneView {
     side.addScaledVector(up, -side.dot(up)).normalize();
     const dir = side.multiplyScalar(Math.cos(0.61)).addScaledVector(up, Math.sin(0.61));
     this.camera.position.copy(sphere.center).addScaledVector(dir, sphere.radius * 1.7);
-    this.camera.near = sphere.radius / 100;
-    this.camera.far = sphere.radius * 100;
+    this.camera.near = sphere.radius / 50;
+    this.camera.far = sphere.radius * 20;
     this.camera.updateProjectionMatrix();
     this.controls.target.copy(sphere.center);
     this.controls.update();
