@@ -489,14 +489,16 @@ async function jobPage(id) {
     box.classList.remove("muted");
     box.innerHTML = priors.views
       .map(
-        (v) => `<figure data-view="${v.view}"><canvas></canvas><figcaption><b>${esc(v.name)}</b>
+        (v) => `<figure data-view="${v.view}"><canvas></canvas><img class="source" alt="its source view" title="its source view, ${esc(v.source_name ?? "none")}" hidden><figcaption><b>${esc(v.name)}</b>
           source ${v.source_name !== null ? esc(v.source_name) : "none"} · ${v.triangulated} triangulated${v.plane ? ` + ${v.plane} plane` : ""}
           ${v.mean_certainty !== null ? ` · certainty ${num(v.mean_certainty, 2)}` : ""}${v.median_error_m !== null ? ` · median error ${num(v.median_error_m * 100, 1)} cm` : ""}</figcaption></figure>`,
       )
       .join("");
     const draws = [];
+    const urls = new Map();
     for (const v of priors.views) {
       const [url, pix] = await Promise.all([blobUrl(`/v1/jobs/${id}/views/${v.view}/image`, signal), api(`/v1/jobs/${id}/views/${v.view}/priors`, { signal })]);
+      urls.set(v.view, url);
       const img = new Image();
       img.src = url;
       await img.decode();
@@ -520,6 +522,11 @@ async function jobPage(id) {
       };
       draws.push(draw);
       draw();
+    }
+    // each view's source view (the angular filter's choice), small, in the corner of its image
+    for (const v of priors.views) {
+      const thumb = box.querySelector(`[data-view="${v.view}"] img.source`);
+      if (urls.has(v.source)) Object.assign(thumb, { src: urls.get(v.source), hidden: false });
     }
     const legendFor = () => {
       const byError = select.value === "error";
