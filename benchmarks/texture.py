@@ -41,17 +41,32 @@ def run(keep: Path, size: int) -> dict:
     start = time.perf_counter()
     cut, uv = unwrap(mesh)
     unwrap_s = time.perf_counter() - start
-    start = time.perf_counter()
     images = [bundle.image(v) for v in train]
-    atlas, seen = bake(cut, uv, images, bundle.K[train], bundle.c2w[train], TextureConfig(size=size))
-    bake_s = time.perf_counter() - start
     width, height = bundle.image_size
-    textured, coloured = [], []
+    coloured = []
     for v in held:
-        image, mask = render_texture(cut, uv, atlas, bundle.K[v], bundle.c2w[v], width, height)
-        textured.append(psnr(image, bundle.image(v), mask))
         image, mask = vertex_colour_render(mesh, bundle.K[v], bundle.c2w[v], width, height)
         coloured.append(psnr(image, bundle.image(v), mask))
+    # side by side on the same atlas: the default bake, and the most frontal view alone without gains
+    bakes = {}
+    for name, config in (
+        ("default", TextureConfig(size=size)),
+        ("best_view_no_gains", TextureConfig(size=size, mode="best", gains=False)),
+    ):
+        start = time.perf_counter()
+        atlas, seen = bake(cut, uv, images, bundle.K[train], bundle.c2w[train], config)
+        bake_s = time.perf_counter() - start
+        textured = []
+        for v in held:
+            image, mask = render_texture(cut, uv, atlas, bundle.K[v], bundle.c2w[v], width, height)
+            textured.append(psnr(image, bundle.image(v), mask))
+        bakes[name] = {
+            "config": {"mode": config.mode, "sharpness": config.sharpness, "gains": config.gains},
+            "bake_s": round(bake_s, 1),
+            "texels_seen": round(seen, 4),
+            "heldout_psnr_db": round(statistics.median(textured), 2),
+            "per_view": [round(x, 2) for x in textured],
+        }
     return {
         "benchmark": "texture",
         "machine": machine(),
@@ -61,14 +76,9 @@ def run(keep: Path, size: int) -> dict:
         "bake_views": len(train),
         "heldout_views": len(held),
         "unwrap_s": round(unwrap_s, 1),
-        "bake_s": round(bake_s, 1),
-        "texels_seen": round(seen, 4),
-        "heldout_psnr_texture_db": round(statistics.median(textured), 2),
         "heldout_psnr_vertex_colours_db": round(statistics.median(coloured), 2),
-        "per_view": {
-            "texture": [round(x, 2) for x in textured],
-            "vertex_colours": [round(x, 2) for x in coloured],
-        },
+        "vertex_colours_per_view": [round(x, 2) for x in coloured],
+        "bakes": bakes,
     }
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from sparis.pipeline import texture
 from sparis.pipeline.texture import TextureConfig, bake, psnr, render_texture, texel_points, textured, unwrap
 
 K = np.array([[60.0, 0, 31.5], [0, 60.0, 23.5], [0, 0, 1]])
@@ -71,9 +72,9 @@ def test_a_hidden_surface_takes_its_colour_from_a_view_that_sees_it():
     # the second camera sits between the planes, looking at the back one
     beside = np.eye(4)
     beside[2, 3] = 2.1
-    atlas, _ = bake(
-        cut, uv, [red, blue], np.stack([K, K]), np.stack([np.eye(4), beside]), TextureConfig(size=256)
-    )
+    # (no exposure gains: the flat grey vertex colours are no reference for pure red and blue views)
+    config = TextureConfig(size=256, gains=False)
+    atlas, _ = bake(cut, uv, [red, blue], np.stack([K, K]), np.stack([np.eye(4), beside]), config)
     rows, cols, points, _ = texel_points(cut, uv, 256)
     on_back = points[:, 2] > 2.9
     seen_back = atlas[rows[on_back], cols[on_back]]
@@ -81,3 +82,20 @@ def test_a_hidden_surface_takes_its_colour_from_a_view_that_sees_it():
     assert (seen_back[:, 0] > 200).mean() == 0.0  # never red: the first camera's view of it is blocked
     on_front = points[:, 2] < 2.1
     assert (atlas[rows[on_front], cols[on_front], 0] > 200).mean() > 0.9  # red: the first camera's
+
+
+def test_exposure_gains_bring_a_darker_photo_to_the_others_and_the_vertex_colours():
+    photo = _photo()
+    mesh = _plane(2.0, 1.2, n=24)
+    mesh.visual.vertex_colors = np.tile([128, 128, 128, 255], (len(mesh.vertices), 1)).astype(np.uint8)
+    cut, uv = unwrap(mesh)
+    dark = (photo * 0.5).astype(np.uint8)  # the same view, exposed a stop lower
+    views, poses = [photo, dark], np.stack([np.eye(4), np.eye(4)])
+    scores = {}
+    for gains in (False, True):
+        atlas, _ = bake(cut, uv, views, np.stack([K, K]), poses, TextureConfig(size=512, gains=gains))
+        again, mask = render_texture(cut, uv, atlas, K, np.eye(4), 64, 48)
+        scores[gains] = psnr(again, photo, mask)
+    assert scores[True] > scores[False] + 3.0, scores
+    assert np.allclose(texture.exposure_gain(np.full((50, 3), 60.0), np.full((50, 3), 120.0)), 121 / 61)
+    assert (texture.exposure_gain(np.full((5, 3), 60.0), np.full((5, 3), 120.0)) == 1).all()  # too few

@@ -26,6 +26,12 @@ class TextureConfig:
     )
     min_cos: float = 0.1  #: views that see the surface more obliquely than this are not used
     dilate: int = 4  #: texels the baked colours grow into the atlas's gutters (no seams when filtered)
+    #: blend: every view that sees a texel, weighted by cos^sharpness; best: the most frontal view only
+    mode: str = "blend"
+    sharpness: float = 6.0  #: how strongly blending prefers frontal views
+    #: scale each view's colours to the mesh's vertex colours where both see the surface: phones and
+    #: headsets expose each photo differently, and a texture must not change brightness at each seam
+    gains: bool = True
 
 
 def unwrap(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, np.ndarray]:
@@ -92,25 +98,28 @@ def bake(
     rows, cols, points, normals = texel_points(mesh, uv, size)
     best = np.full(len(points), -np.inf)
     colour = np.zeros((len(points), 3))
+    weight = np.zeros(len(points))
+    reference = _vertex_colour(mesh, points) if config.gains else None
     h, w = images[0].shape[:2]
     for v, image in enumerate(images):
-        hits = hit_map(mesh, K[v], c2w[v], w, h, 1)
-        w2c = np.linalg.inv(c2w[v])
-        cam = points @ w2c[:3, :3].T + w2c[:3, 3]
-        z = cam[:, 2]
-        front = z > 1e-6
-        u = np.where(front, K[v, 0, 0] * cam[:, 0] / np.where(front, z, 1) + K[v, 0, 2], -1)
-        vv = np.where(front, K[v, 1, 1] * cam[:, 1] / np.where(front, z, 1) + K[v, 1, 2], -1)
-        ok = front & (u >= 0) & (u <= w - 1) & (vv >= 0) & (vv <= h - 1)
-        ui, vi = np.clip(np.round(u).astype(int), 0, w - 1), np.clip(np.round(vv).astype(int), 0, h - 1)
-        ok &= np.abs(hits.z[vi, ui] - z) <= config.depth_tolerance + 0.01 * z  # not hidden by the mesh
-        to_cam = c2w[v, :3, 3] - points
-        cos = np.abs((normals * to_cam).sum(1)) / np.maximum(np.linalg.norm(to_cam, axis=1), 1e-9)
-        score = np.where(ok & (cos >= config.min_cos), cos, -np.inf)
-        take = score > best
-        if take.any():
-            best[take] = score[take]
-            colour[take] = _bilinear(image, u[take], vv[take])
+        ok, u, vv, cos = _visible(mesh, points, normals, K[v], c2w[v], w, h, config)
+        if not ok.any():
+            continue
+        sample = _bilinear(image, u[ok], vv[ok])
+        if reference is not None:
+            sample = sample * exposure_gain(sample, reference[ok].astype(np.float64))
+        if config.mode == "best":
+            take = np.zeros(len(points), bool)
+            take[ok] = cos[ok] > best[ok]
+            best[take] = cos[take]
+            colour[take] = sample[take[ok]]
+        else:
+            wv = cos[ok] ** config.sharpness
+            colour[ok] += wv[:, None] * sample
+            weight[ok] += wv
+            best[ok] = np.maximum(best[ok], cos[ok])
+    if config.mode != "best":
+        colour /= np.maximum(weight, 1e-12)[:, None]
     seen = np.isfinite(best)
     atlas = np.zeros((size, size, 3), np.uint8)
     filled = np.zeros((size, size), bool)
@@ -122,6 +131,42 @@ def bake(
         filled[rows[~seen], cols[~seen]] = True
     _dilate(atlas, filled, config.dilate)
     return atlas, float(seen.mean()) if len(seen) else 0.0
+
+
+def _visible(
+    mesh: trimesh.Trimesh,
+    points: np.ndarray,
+    normals: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    w: int,
+    h: int,
+    config: TextureConfig,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Which of ``points`` ``(N, 3)`` one camera sees (in its image, not hidden by the mesh, no more
+    oblique than ``min_cos``), their pixel ``u``, ``v`` and the cosine of the viewing angle ``(N,)``."""
+    hits = hit_map(mesh, K, c2w, w, h, 1)
+    w2c = np.linalg.inv(c2w)
+    cam = points @ w2c[:3, :3].T + w2c[:3, 3]
+    z = cam[:, 2]
+    front = z > 1e-6
+    u = np.where(front, K[0, 0] * cam[:, 0] / np.where(front, z, 1) + K[0, 2], -1)
+    vv = np.where(front, K[1, 1] * cam[:, 1] / np.where(front, z, 1) + K[1, 2], -1)
+    ok = front & (u >= 0) & (u <= w - 1) & (vv >= 0) & (vv <= h - 1)
+    ui, vi = np.clip(np.round(u).astype(int), 0, w - 1), np.clip(np.round(vv).astype(int), 0, h - 1)
+    ok &= np.abs(hits.z[vi, ui] - z) <= config.depth_tolerance + 0.01 * z  # not hidden by the mesh
+    to_cam = c2w[:3, 3] - points
+    cos = np.abs((normals * to_cam).sum(1)) / np.maximum(np.linalg.norm(to_cam, axis=1), 1e-9)
+    return ok & (cos >= config.min_cos), u, vv, cos
+
+
+def exposure_gain(sample: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """Per-channel gain ``(3,)`` that brings one view's colours ``(N, 3)`` to the reference's (the
+    mesh's vertex colours at the same points): the ratio of their medians, clipped to 0.25..4."""
+    if len(sample) < 16:
+        return np.ones(3)
+    gain = (np.median(reference, axis=0) + 1.0) / (np.median(sample, axis=0) + 1.0)
+    return np.clip(gain, 0.25, 4.0)
 
 
 def textured(mesh: trimesh.Trimesh, uv: np.ndarray, atlas: np.ndarray) -> trimesh.Trimesh:
