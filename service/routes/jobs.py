@@ -80,7 +80,7 @@ _MULTIPART_DOC: dict[str, Any] = {
 
 #: where a created job's id goes next (OpenAPI links: clients and schemathesis's stateful run follow them)
 _NEXT = ["get_job", "list_files", "put_file", "commit", "cancel", "restart", "delete", "mesh", "metrics"]
-_NEXT += ["bundle", "logs", "events"]
+_NEXT += ["bundle", "logs", "events", "cameras", "priors", "prior_points", "losses", "mesh_error"]
 _CREATED_DOC: dict[int | str, dict[str, Any]] = {
     201: {
         "description": "the job (queued, or uploading when no files came)",

@@ -16,19 +16,23 @@ from service.errors import ApiError, responses
 from service.routes.jobs import JobsDep, OwnedJob
 from service.store import Job, Status
 
-router = APIRouter(prefix="/v1/jobs", tags=["viewer"], responses=responses(401, 403, 404, 422, 500, 503))
+router = APIRouter(prefix="/v1/jobs", tags=["viewer"], responses=responses(401, 403, 404, 409, 422, 500, 503))
 View = Annotated[int, PathParam(ge=0, le=100000, description="the view's index in the input")]
 
 
 def _file(jobs: JobsDep, job: Job, name: str, after: str) -> Path:
-    """``output/viewer/NAME`` of the job: local as soon as its stage has written it; for a finished job
-    whose files live in an object store, fetched with its results."""
+    """``output/viewer/NAME`` of the job: local as soon as stage ``after`` has written it; for a finished
+    job whose files live in an object store, fetched with its results. 409 ``not_ready`` before that
+    stage has finished; 404 ``result_missing`` when it finished without writing it."""
     path = jobs.paths(job.id).output / "viewer" / name
     if not path.exists() and job.status == Status.SUCCEEDED and jobs.files.remote:
         path = jobs.ready(job).output / "viewer" / name
-    if not path.exists():
-        raise ApiError(404, "result_missing", f"{name} is written once stage {after} has finished")
-    return path
+    if path.exists():
+        return path
+    if after not in job.timings:
+        at = job.stage or job.status
+        raise ApiError(409, "not_ready", f"{name} is written once stage {after} has finished (job at {at})")
+    raise ApiError(404, "result_missing", f"stage {after} finished without writing {name}")
 
 
 def _json(path: Path) -> Response:
@@ -61,7 +65,7 @@ def prior_points(jobs: JobsDep, job: OwnedJob) -> Response:
 def view_priors(jobs: JobsDep, job: OwnedJob, view: View) -> Response:
     """One selected view's prior pixels: ``u``, ``v`` (OpenCV pixels), ``certainty``, ``kind`` (0
     triangulated, 1 plane) and ``error`` (metres against the input's depth map, or null)."""
-    return _json(_file(jobs, job, f"view-{view}.json", "priors (for a selected view)"))
+    return _json(_file(jobs, job, f"view-{view}.json", "priors"))
 
 
 @router.get(
@@ -70,9 +74,7 @@ def view_priors(jobs: JobsDep, job: OwnedJob, view: View) -> Response:
 )
 def view_image(jobs: JobsDep, job: OwnedJob, view: View) -> FileResponse:
     """One selected view's image as training saw it (undistorted), JPEG."""
-    return FileResponse(
-        _file(jobs, job, f"view-{view}.jpg", "priors (for a selected view)"), media_type="image/jpeg"
-    )
+    return FileResponse(_file(jobs, job, f"view-{view}.jpg", "priors"), media_type="image/jpeg")
 
 
 @router.get("/{job_id}/losses")
@@ -87,7 +89,7 @@ def losses(jobs: JobsDep, job: OwnedJob) -> JSONResponse:
     if not live.exists():
         if job.status == Status.RUNNING and job.stage == "training":  # before its first logged step
             return JSONResponse({"history": [], "final": False})
-        raise ApiError(404, "result_missing", "losses are logged once stage training has started")
+        _file(jobs, job, "losses.json", "training")  # says why there are none
     history = []
     for line in live.read_text().splitlines():
         try:
@@ -106,8 +108,8 @@ def mesh_error(jobs: JobsDep, job: OwnedJob) -> FileResponse:
     through yellow (2.5 cm) to red (5 cm and more): the F-score's threshold."""
     try:
         path = _file(jobs, job, "mesh_error.ply", "metrics")
-    except ApiError:
-        if job.status == Status.SUCCEEDED:
+    except ApiError as err:
+        if err.status == 404:
             raise ApiError(404, "result_missing", "the job had no GT mesh: no error-coloured mesh") from None
         raise
     return FileResponse(path, media_type="application/x-ply", filename=f"{job.id}-error.ply")

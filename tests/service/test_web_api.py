@@ -54,11 +54,16 @@ def test_a_finished_job_keeps_its_result_and_the_feed_announces_changes(client, 
 
 
 def test_viewer_routes_say_what_is_missing_and_why(client, tiny_files):
+    paths = ("cameras", "priors", "priors/points", "views/0/priors", "views/0/image", "losses")
+    empty = client.post("/v1/jobs", json={"options": {}}).json()["id"]  # no stage has run
+    for path in paths:
+        body = problem(client.get(f"/v1/jobs/{empty}/{path}"), 409, "not_ready")
+        assert "once stage" in body["detail"] and "job at uploading" in body["detail"], path
     jid = submit(client, tiny_files).json()["id"]
-    wait_for(client, jid)  # the fake runner writes no viewer files
-    for path in ("cameras", "priors", "priors/points", "views/0/priors", "views/0/image", "losses"):
+    wait_for(client, jid)  # the fake runner's stages write no viewer files
+    for path in paths:
         body = problem(client.get(f"/v1/jobs/{jid}/{path}"), 404, "result_missing")
-        assert "stage" in body["detail"], path
+        assert "finished without writing" in body["detail"], path
     assert "no GT mesh" in problem(client.get(f"/v1/jobs/{jid}/mesh/error"), 404, "result_missing")["detail"]
     problem(client.get(f"/v1/jobs/{jid}/views/-1/image"), 422, "invalid_request")
     problem(client.get("/v1/jobs/nope/cameras"), 404, "job_not_found")

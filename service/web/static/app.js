@@ -415,7 +415,7 @@ async function jobPage(id) {
       await fn();
       loaded.add(key);
     } catch (err) {
-      if (!(err instanceof ApiError) || err.code !== "result_missing") throw err;
+      if (!(err instanceof ApiError) || !["result_missing", "not_ready"].includes(err.code)) throw err;
     }
   };
 
@@ -459,7 +459,7 @@ async function jobPage(id) {
       .filter((s) => s.ys.some((v) => v > 0));
     lineChart($("#losses"), series, { logY: true, xLabel: "iteration" });
     $("#loss-keys").innerHTML = legend(series);
-    if (!body.final) throw new ApiError(404, { code: "result_missing", detail: "training still runs" });
+    if (!body.final) throw new ApiError(409, { code: "not_ready", detail: "training still runs" });
   };
 
   const loadMetrics = async () => {
