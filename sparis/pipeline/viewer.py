@@ -200,7 +200,9 @@ def write_mesh_error(bundle: Bundle, out: Path) -> bool:
     import trimesh
 
     mesh = read_mesh(bundle)
-    truth = surface_points(trimesh.Trimesh(*gt, process=False), spacing=0.01)
+    # 1 cm apart; oversampled 1.5x, not 4x: the 4x sort held the GIL for 6 s on the test room (a job
+    # process's heartbeat went silent) for 20 % more points
+    truth = surface_points(trimesh.Trimesh(*gt, process=False), spacing=0.01, oversample=1.5)
     dist, _ = nearest(np.asarray(mesh.vertices), truth.points)
     rgba = np.c_[error_colours(dist), np.full(len(dist), 255, np.uint8)]
     coloured = trimesh.Trimesh(mesh.vertices, mesh.faces, vertex_colors=rgba, process=False)
