@@ -12,6 +12,8 @@ import sys
 import textwrap
 from pathlib import Path
 
+from tests.service.conftest import _free_port
+
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
@@ -82,17 +84,9 @@ def test_every_readme_command_has_its_concrete_form_here():
     assert readme_commands() == list(COMMANDS), "README commands changed: update tests/test_readme.py"
 
 
-def _port() -> int:
-    import socket
-
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 def test_the_readme_commands_and_python_block_run(tmp_path):
     env = {**os.environ, "PATH": f"{BIN}{os.pathsep}{os.environ['PATH']}", "SPARIS_JOB_THREADS": "2"}
-    port = _port()
+    port = _free_port()
     url = f"http://127.0.0.1:{port}"
     server = None
     try:

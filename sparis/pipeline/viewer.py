@@ -28,6 +28,7 @@ import numpy as np
 from sparis.data.bundle import Bundle
 from sparis.engine.checkpoint import is_trained, training_info
 from sparis.mesh.codec import read_mesh
+from sparis.metrics.depth import depth_at
 from sparis.metrics.mesh import nearest, surface_points
 from sparis.priors.codec import has_priors, read_priors
 
@@ -107,10 +108,8 @@ def view_points(bundle: Bundle, depth: np.ndarray | None) -> dict[int, ViewPoint
         kind = np.concatenate([np.full(len(p.depth), k, np.int8) for k, p in parts])
         error = np.full(len(z), np.nan)
         if depth is not None and len(z):
-            rows = np.clip(np.round(pixel[:, 1]).astype(int), 0, depth.shape[1] - 1)
-            cols = np.clip(np.round(pixel[:, 0]).astype(int), 0, depth.shape[2] - 1)
-            truth = depth[v][rows, cols].astype(np.float64)
-            error = np.where(truth > 0, np.abs(z - truth), np.nan)
+            truth = depth_at(pixel, depth[v])
+            error = np.where(np.isfinite(truth) & (truth > 0), np.abs(z - truth), np.nan)
         certainty = np.concatenate([p.certainty for _, p in parts]).astype(np.float64)
         out[v] = ViewPoints(pixel, z, certainty, kind, error, -1 if tri is None else int(tri.source))
     return out
@@ -236,8 +235,6 @@ def write_missing(bundle: Bundle, output: Path) -> None:
     viewers, or a folder copied without it)."""
     out = output / "viewer"
     for stage, names in WRITTEN_AFTER.items():
-        if stage == "metrics" and bundle.gt_mesh() is None:
-            continue
         if bundle.is_complete(stage) and not all((out / n).exists() for n in names):
             write_after(bundle, output, stage)
 
