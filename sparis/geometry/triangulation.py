@@ -111,3 +111,30 @@ def triangulation_angle(
     a = torch.nn.functional.normalize(centre_ref[..., None, :] - points, dim=-1)
     b = torch.nn.functional.normalize(centre_src[..., None, :] - points, dim=-1)
     return torch.acos((a * b).sum(-1).clamp(-1.0, 1.0))
+
+
+def triangulate_rays(
+    origins: torch.Tensor, dirs: torch.Tensor, point: torch.Tensor, count: int
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Multi-view midpoint triangulation: for each point, the position nearest (least squares) to all of
+    its rays, ``sum |(I - d d^T)(X - o)|^2`` minimal (H&Z 12.1 for two rays).
+
+    Args:
+        origins, dirs: ``(R, 3)`` rays, directions unit length; point: ``(R,)`` int64 the point each ray
+            sees, in ``[0, count)``.
+    Returns:
+        ``(count, 3)`` points and ``(count,)`` bool ``valid``: finite, at least two rays that are not all
+        parallel (the system is well conditioned). Points without a solution are NaN.
+    """
+    eye = torch.eye(3, dtype=dirs.dtype, device=dirs.device)
+    proj = eye - dirs[:, :, None] * dirs[:, None, :]  # (R, 3, 3) onto the plane normal to the ray
+    A = torch.zeros(count, 3, 3, dtype=dirs.dtype, device=dirs.device).index_add_(0, point, proj)
+    b = torch.zeros(count, 3, dtype=dirs.dtype, device=dirs.device).index_add_(
+        0, point, (proj @ origins[:, :, None])[:, :, 0]
+    )
+    # smallest eigenvalue of A: 0 for one ray or parallel rays, about n sin^2(angle) otherwise
+    ok = torch.linalg.eigvalsh(A)[:, 0] > 1e-9
+    safe = torch.where(ok[:, None, None], A, eye.expand_as(A))
+    X = torch.linalg.solve(safe, b)
+    X = torch.where(ok[:, None], X, torch.full_like(X, float("nan")))
+    return X, ok & torch.isfinite(X).all(-1)

@@ -27,10 +27,12 @@ from sparis.priors.build import (
 )
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
-from sparis.priors.geonormals import scene_geometry_normals
+from sparis.priors.geonormals import scene_directions, scene_geometry_normals
 from sparis.priors.matching import make_matcher
+from sparis.priors.multiview import multiview_priors, triangulate_tracks
 from sparis.priors.normals import OnnxNormalEstimator
 from sparis.priors.planes import PlaneConfig, PlanePriors, view_plane_priors
+from sparis.priors.scene_planes import add_scene_planes
 from sparis.priors.tracks import star_tracks
 
 
@@ -81,6 +83,13 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     K, c2w = bundle.K, bundle.c2w
     matches = verify_matches(read_matches(bundle), K, c2w, config)
     priors = build_view_priors(views, matches, K, c2w, bundle.world_from_normalised, config)
+    multiview: dict[str, int] = {}
+    if config.multiview is not None:
+        mv = config.multiview
+        tracks = star_tracks(matches, views, K, c2w, 1 << 30, config.min_angle_deg, mv.min_views)
+        points = triangulate_tracks(tracks, views, K, c2w, mv)
+        priors, multiview = multiview_priors(priors, points, K, c2w, mv)
+        multiview["tracks"] = len(points.centre)
     estimated: dict[int, np.ndarray] = {}
     if normal_model is not None:
         estimator = OnnxNormalEstimator(normal_model)
@@ -90,24 +99,25 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     if config.planes and normal_source == "none" and config.geometry_normals:
         normal_source = "geometry"
         images = {v: bundle.image(v).astype(np.float32) / np.float32(255.0) for v in views}
-        maps = scene_geometry_normals(
-            images,
-            K,
-            c2w,
-            {p.view: (p.pixel, p.depth) for p in priors},
-            config.planes,
-            config.geometry_normals,
-        )
         geo = config.geometry_normals
+        own = {p.view: (p.pixel, p.depth) for p in priors}
+        directions = scene_directions(images, K, c2w, own, config.planes, geo)
+        maps = scene_geometry_normals(images, K, c2w, own, config.planes, geo, directions)
         by_colour = (geo.max_colour or config.planes.max_colour) if geo.propagate_by_colour else None
         plane_config = replace(config.planes, max_free_fraction=geo.max_free_fraction)
         planes = view_plane_priors(priors, maps, images, K, c2w, plane_config, by_colour) if maps else {}
+        if geo.scene_planes is not None:
+            shape = next(iter(images.values())).shape[:2]
+            planes, _ = add_scene_planes(
+                planes, priors, K, c2w, directions, shape, plane_config, geo.scene_planes, images
+            )
     elif config.planes:
         planes = bundle_plane_priors(bundle, priors, views, estimated, config.planes)
     seconds = time.perf_counter() - start
     stats, pooled = _view_stats(bundle, priors, planes)
     summary = _prior_summary(stats, pooled)
     summary["normal_source"] = normal_source
+    summary["multiview"] = multiview
     summary["plane_prior_pixels"] = int(sum(len(p.depth) for p in planes.values()))
     prior_set = PriorSet({p.view: p for p in priors}, planes, estimated)
     info = {"config": asdict(config), "seconds": round(seconds, 3), "view_stats": stats, "summary": summary}

@@ -19,6 +19,7 @@ from sparis.geometry.triangulation import triangulate_midpoint
 from sparis.priors.angular import angular_score, choose_source
 from sparis.priors.geonormals import GeometryNormalConfig
 from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
+from sparis.priors.multiview import MultiViewConfig
 from sparis.priors.planes import PlaneConfig
 from sparis.priors.weights import epipolar_weight
 
@@ -47,6 +48,8 @@ class PriorConfig:
     #: where the input has no normal maps and no normal model is given, the plane priors' normal maps
     #: come from colour regions and the priors (None: no plane priors then)
     geometry_normals: GeometryNormalConfig | None = field(default_factory=GeometryNormalConfig)
+    #: depths of points matched in 3+ views from all of them (sparis.priors.multiview; None: two-view)
+    multiview: MultiViewConfig | None = field(default_factory=MultiViewConfig)
 
 
 @dataclass

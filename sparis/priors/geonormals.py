@@ -12,12 +12,13 @@ metres).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.spatial import cKDTree
 
 from sparis.priors.planes import PlaneConfig, _camera_rays, cell_centres, cell_grid, plane_regions
+from sparis.priors.scene_planes import ScenePlaneConfig
 
 DEFAULT_PLANES = PlaneConfig()
 
@@ -45,6 +46,8 @@ class GeometryNormalConfig:
     max_free_fraction: float = 0.2
     seed: int = 0  #: seed of the RANSAC samples (the same priors give the same planes)
     snap_deg: float = 10.0  #: a plane's normal within this of one of the scene's main directions takes it
+    #: paint the scene's large planes (floor, walls) into the cells the region planes leave (None: off)
+    scene_planes: ScenePlaneConfig | None = field(default_factory=ScenePlaneConfig)
     direction_deg: float = 5.0  #: fitted normals within this of each other count as one main direction
     min_direction_share: float = 0.05  #: a main direction carries at least this share of the inliers
 
@@ -209,6 +212,29 @@ def geometry_normals(
     return out, np.concatenate(found) if found else np.zeros((0, 5))
 
 
+def scene_directions(
+    images: dict[int, np.ndarray],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    priors: dict[int, tuple[np.ndarray, np.ndarray]],
+    planes: PlaneConfig = DEFAULT_PLANES,
+    config: GeometryNormalConfig = GeometryNormalConfig(),
+) -> np.ndarray:
+    """The scene's main directions ``(D, 3)`` (world frame) from planes fitted freely in every view.
+
+    Args:
+        images: view -> ``(H, W, 3)`` colours; K ``(V, 3, 3)``, c2w ``(V, 4, 4)``: all views; priors:
+            view -> triangulated ``(pixel (N, 2), z (N,))``.
+    """
+    views = [v for v in images if v in priors]
+    first = {v: geometry_normals(images[v], K[v], *priors[v], planes, config)[1] for v in views}
+    world = [f[:, :3] @ c2w[v][:3, :3].T for v, f in first.items() if len(f)]
+    if not world:
+        return np.zeros((0, 3))
+    weights = np.concatenate([f[:, 4] for f in first.values() if len(f)])
+    return main_directions(np.concatenate(world), weights, config)
+
+
 def scene_geometry_normals(
     images: dict[int, np.ndarray],
     K: np.ndarray,
@@ -216,25 +242,22 @@ def scene_geometry_normals(
     priors: dict[int, tuple[np.ndarray, np.ndarray]],
     planes: PlaneConfig = DEFAULT_PLANES,
     config: GeometryNormalConfig = GeometryNormalConfig(),
+    directions: np.ndarray | None = None,
 ) -> dict[int, np.ndarray]:
-    """Normal maps of every view: planes fitted freely, the scene's main directions from them, then
-    fitted again with normals snapped to those directions.
+    """Normal maps of every view: planes fitted with normals snapped to the scene's main directions
+    (:func:`scene_directions` unless given, world frame).
 
-    Args:
-        images: view -> ``(H, W, 3)`` colours; K ``(V, 3, 3)``, c2w ``(V, 4, 4)``: all views; priors:
-            view -> triangulated ``(pixel (N, 2), z (N,))``.
+    Args: as :func:`scene_directions`.
     Returns:
         view -> ``(H, W, 3)`` float32 camera-frame normal map (zero where no plane).
     """
-    views = [v for v in images if v in priors]
-    first = {v: geometry_normals(images[v], K[v], *priors[v], planes, config)[1] for v in views}
-    world = [f[:, :3] @ c2w[v][:3, :3].T for v, f in first.items() if len(f)]
-    if not world:
+    if directions is None:
+        directions = scene_directions(images, K, c2w, priors, planes, config)
+    if not len(directions):
         return {}
-    weights = np.concatenate([f[:, 4] for f in first.values() if len(f)])
-    directions = main_directions(np.concatenate(world), weights, config)
     # directions are world-frame rows: x_cam = R^T x_world, so rows times R
     return {
         v: geometry_normals(images[v], K[v], *priors[v], planes, config, directions @ c2w[v][:3, :3])[0]
-        for v in views
+        for v in images
+        if v in priors
     }

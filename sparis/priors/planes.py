@@ -303,6 +303,26 @@ def _world_planes(pl: PlanePriors, K: np.ndarray, c2w: np.ndarray) -> dict[int, 
     return out
 
 
+def plane_normals(pl: PlanePriors, K: np.ndarray) -> np.ndarray:
+    """``(Q,)`` camera-frame unit normal of each plane prior's plane, towards the camera (``n . X < 0``),
+    from the plane through its region's cells (exact: each cell's depth is its ray's intersection with
+    that plane); zero for regions of collinear cells. K ``(3, 3)``."""
+    out = np.zeros((len(pl.depth), 3), np.float32)
+    cam = _camera_rays(K, pl.pixel) * pl.depth[:, None]
+    for label in np.unique(pl.region):
+        m = pl.region == label
+        pts = cam[m]
+        if len(pts) < 3:
+            continue
+        centre = pts.mean(0)
+        _, sv, vt = np.linalg.svd(pts - centre, full_matrices=False)
+        if sv[1] < 1e-6 * max(sv[0], 1e-12):
+            continue
+        n = vt[-1] * (-1.0 if vt[-1] @ centre > 0 else 1.0)
+        out[m] = n
+    return out
+
+
 def _cell_map(pl: PlanePriors, h: int, w: int, stride: int) -> np.ndarray:
     """``(h, w)`` region label of each cell holding a plane depth, -1 elsewhere."""
     out = np.full((h, w), -1, np.int64)
@@ -443,7 +463,8 @@ def propagate_planes(
     return out
 
 
-def _merge(a: PlanePriors | None, b: PlanePriors) -> PlanePriors:
+def merge_planes(a: PlanePriors | None, b: PlanePriors) -> PlanePriors:
+    """One view's plane priors from two sets (``a`` may be None)."""
     if a is None:
         return b
     return PlanePriors(
@@ -455,6 +476,22 @@ def _merge(a: PlanePriors | None, b: PlanePriors) -> PlanePriors:
         np.concatenate([a.off_plane, b.off_plane]),
         np.concatenate([a.off_region, b.off_region]),
     )
+
+
+def seen_depth(
+    priors: list, planes: dict[int, PlanePriors], views: int, shape: tuple[int, int], stride: int
+) -> np.ndarray:
+    """``(views, H, W)`` what each view saw, for :func:`in_free_space`: its triangulated priors (5 px
+    splats) and, where those leave a gap, its plane cells (stride-wide squares); NaN elsewhere."""
+    h, w = shape
+    seen = np.full((views, h, w), np.nan, np.float32)
+    for pri in priors:
+        v = pri.view
+        seen[v] = splat_depths(pri.pixel, pri.depth, w, h, radius=2)
+        if v in planes:
+            cells = splat_depths(planes[v].pixel, planes[v].depth, w, h, stride // 2)
+            seen[v] = np.where(np.isfinite(seen[v]), seen[v], cells)
+    return seen
 
 
 def view_plane_priors(
@@ -483,15 +520,7 @@ def view_plane_priors(
                 out[v] = planes
     if not out:
         return {}
-    h, w = next(iter(images.values())).shape[:2]
-    # what each view saw: its triangulated priors and its plane cells (stride-wide squares)
-    seen = np.full((len(K), h, w), np.nan, np.float32)
-    for pri in priors:
-        v = pri.view
-        seen[v] = splat_depths(pri.pixel, pri.depth, w, h, radius=2)
-        if v in out:
-            cells = splat_depths(out[v].pixel, out[v].depth, w, h, config.stride // 2)
-            seen[v] = np.where(np.isfinite(seen[v]), seen[v], cells)
+    seen = seen_depth(priors, out, len(K), next(iter(images.values())).shape[:2], config.stride)
     kept = drop_free_space_regions(out, K, c2w, seen, config)
     if not config.propagate or not kept:
         return kept
@@ -507,5 +536,5 @@ def view_plane_priors(
         colour_regions,
     )
     for v, pl in drop_free_space_regions(carried, K, c2w, seen, config).items():
-        kept[v] = _merge(kept.get(v), pl)
+        kept[v] = merge_planes(kept.get(v), pl)
     return kept

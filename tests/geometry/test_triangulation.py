@@ -11,6 +11,7 @@ from sparis.geometry.triangulation import (
     projection_matrix,
     triangulate_dlt,
     triangulate_midpoint,
+    triangulate_rays,
     triangulation_angle,
 )
 
@@ -111,3 +112,41 @@ def test_batched_equals_looped():
         one = triangulate_midpoint(o1[i], d1[i], o2[i], d2[i])
         assert torch.allclose(batched.points[i], one.points)
         assert torch.equal(batched.valid[i], one.valid)
+
+
+def test_rays_least_squares_hand_worked():
+    # point 0: three rays through (0, 0, 2) from the x axis and the y axis; point 1: the skew pair
+    # x = 0 (along z at y = 0) and z = 2 (along x at y = 1), nearest to both at (0, 0.5, 2)
+    s = 1 / torch.sqrt(torch.tensor(2.0))
+    origins = torch.tensor([[0.0, 0, 0], [2, 0, 0], [0, 2, 0], [0, 0, 0], [-3, 1, 2]])
+    dirs = torch.stack(
+        [
+            torch.tensor([0.0, 0, 1]),
+            torch.tensor([-s, 0, s]),
+            torch.tensor([0, -s, s]),
+            torch.tensor([0.0, 0, 1]),
+            torch.tensor([1.0, 0, 0]),
+        ]
+    )
+    point = torch.tensor([0, 0, 0, 1, 1])
+    X, ok = triangulate_rays(origins.double(), dirs.double(), point, 3)
+    torch.testing.assert_close(X[0], torch.tensor([0.0, 0, 2], dtype=torch.float64))
+    torch.testing.assert_close(X[1], torch.tensor([0.0, 0.5, 2], dtype=torch.float64))
+    # point 2 has no ray: no solution
+    assert ok.tolist() == [True, True, False] and torch.isnan(X[2]).all()
+    # one ray, or parallel rays, fix no point
+    X, ok = triangulate_rays(origins[:2].double(), dirs[[0, 0]].double(), torch.tensor([0, 0]), 1)
+    assert not ok[0]
+
+
+def test_rays_least_squares_equals_midpoint_for_two_rays():
+    g = torch.Generator().manual_seed(0)
+    o1, o2 = torch.randn(50, 3, generator=g).double(), torch.randn(50, 3, generator=g).double()
+    target = torch.randn(50, 3, generator=g).double() + torch.tensor([0, 0, 5.0], dtype=torch.float64)
+    d1 = torch.nn.functional.normalize(target - o1 + 0.01 * torch.randn(50, 3, generator=g).double(), dim=-1)
+    d2 = torch.nn.functional.normalize(target - o2 + 0.01 * torch.randn(50, 3, generator=g).double(), dim=-1)
+    mid = triangulate_midpoint(o1, d1, o2, d2)
+    point = torch.arange(50).repeat(2)
+    X, ok = triangulate_rays(torch.cat([o1, o2]), torch.cat([d1, d2]), point, 50)
+    assert ok.all()
+    torch.testing.assert_close(X, mid.points)

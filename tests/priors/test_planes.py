@@ -4,9 +4,11 @@ import numpy as np
 
 from sparis.priors.planes import (
     PlaneConfig,
+    PlanePriors,
     cell_grid,
     drop_free_space_regions,
     in_free_space,
+    plane_normals,
     plane_priors,
     plane_regions,
     propagate_planes,
@@ -247,3 +249,21 @@ def test_by_colour_a_plane_reaches_only_cells_on_its_cells_and_ignores_normals()
     cols = np.unique(out[1].pixel[:, 0] // 8).astype(int).tolist()
     assert cols == [0, 1, 2, 3, 4, 5, 6, 7]
     np.testing.assert_allclose(out[1].depth, 2.0, rtol=1e-6)
+
+
+def test_plane_normals_face_the_camera_and_skip_collinear_regions():
+    n = np.array([0.6, 0.0, -0.8])
+    image, normals = _maps(n)
+    pixel, z, c = _priors_on(n, -2.0, [[12, 12], [60, 20], [84, 52], [20, 50]])
+    out = plane_priors(image, normals, K, pixel, z, c, CFG)
+    # 0.6 x - 0.8 z = -2: the camera (origin) lies on the side n . X > -2, so the normal towards it is n
+    np.testing.assert_allclose(plane_normals(out, K), np.broadcast_to(n, (len(out.depth), 3)), atol=1e-6)
+    line = PlanePriors(
+        np.array([[4.0, 4.0], [12.0, 4.0], [20.0, 4.0]], np.float32),
+        np.full(3, 2.0, np.float32),
+        np.ones(3, np.float32),
+        np.zeros(3, np.int64),
+        1,
+    )
+    # cells of one row at one depth lie on a line: no plane, no normal
+    assert not plane_normals(line, K).any()

@@ -1,0 +1,378 @@
+"""Scene planes: the few large planes of a room (floor, walls, ceiling, long furniture faces), found from
+every view's triangulated priors at once and painted into each view where its own priors lie on them.
+
+A textured floor breaks into many small colour regions with a handful of priors each, so the region
+planes of :mod:`sparis.priors.geonormals` cover under half of it (realistic seed 7: 44 % of the floor
+and of the walls), yet the floor is one plane on which thousands of priors from every view agree.
+Along each of the scene's main directions the priors' offsets ``n . X`` are histogrammed; each peak
+with enough support is a plane, its offset the median of its inliers. A view's grid cell takes a scene
+plane when most of its nearest priors of that view lie on it (the reach keeps a plane off surfaces
+without priors of their own); its depth is the cell ray's intersection with the plane. World frame
+for the planes, each view's camera frame (OpenCV axes) for its cells, metres.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from sparis.priors.planes import (
+    PlaneConfig,
+    PlanePriors,
+    _camera_rays,
+    cell_centres,
+    cell_grid,
+    drop_free_space_regions,
+    merge_planes,
+    plane_regions,
+    seen_depth,
+)
+
+#: region labels of scene planes start here (a view's own region labels are grid-cell indices, below)
+SCENE_LABEL = 1 << 40
+
+
+@dataclass(frozen=True)
+class ScenePlaneConfig:
+    """How the scene's planes are found and painted."""
+
+    bin_m: float = 0.01  #: histogram bin of the offsets along a direction
+    window_bins: int = 2  #: a peak sums this many bins either side
+    inlier_rel: float = 0.02  #: a prior lies on a plane within this fraction of its depth
+    min_share: float = 0.02  #: a plane carries at least this share of all priors ...
+    min_points: int = 60  #: ... and at least this many
+    max_per_direction: int = 6  #: planes along one main direction
+    neighbours: int = 5  #: a cell looks at its this many nearest priors (of its view) ...
+    min_votes: int = 4  #: ... and takes a plane this many of them lie on
+    max_reach_cells: float = 4.0  #: ... when the nearest lies within this many cells
+    min_cos: float = 0.2  #: no depth where the cell's ray grazes the plane
+    certainty: float = 0.5  #: times the median certainty of the view's priors on the plane
+    #: a prior counts for a plane only where the plane through its nearest priors (of its view) lies
+    #: within this angle of the plane's: wall priors in a 12 cm band of heights are no floor
+    max_local_deg: float = 25.0
+    local_neighbours: int = 10  #: priors in that local fit
+    zbuffer_px: int = 4  #: a view sees the other views' priors nearest to it in blocks of this size ...
+    zbuffer_rel: float = 0.05  #: ... within this fraction of the nearest one's depth
+    #: whole colour regions (this threshold, None: off) onto the plane of their priors (paint_regions)
+    region_colour: float | None = 0.03
+    region_min_priors: int = 6  #: ... when at least this many of the priors in and around it are on it
+    region_min_share: float = 0.6  #: ... and this share of them
+    region_min_cells: int = 40  #: ... in regions of at least this many cells
+
+
+def local_normals(points: np.ndarray, pixel: np.ndarray, k: int) -> np.ndarray:
+    """The normal of the plane through each prior's ``k`` nearest priors in the image.
+
+    Args:
+        points: ``(N, 3)`` one view's prior points (any frame); pixel ``(N, 2)`` their pixels.
+    Returns:
+        ``(N, 3)`` unit normals (sign arbitrary); zero where the neighbours lie along a line or there
+        are fewer than three.
+    """
+    out = np.zeros((len(points), 3))
+    k = min(k, len(points))
+    if k < 3:
+        return out
+    _, near = cKDTree(pixel).query(pixel, k=k)
+    nb = points[near.reshape(len(points), k)]
+    nb = nb - nb.mean(1, keepdims=True)
+    values, vectors = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb))  # ascending eigenvalues
+    flat = values[:, 1] > 4 * values[:, 0]  # a plane, not a line or a blob of noise
+    out[flat] = vectors[flat, :, 0]
+    return out
+
+
+def visible_points(
+    points: np.ndarray, K: np.ndarray, c2w: np.ndarray, shape: tuple[int, int], cell: int, margin: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The world points one camera sees in front of the rest: each ``cell`` x ``cell`` block of its image
+    keeps the points within ``margin`` (a fraction) of the nearest point that lands in it.
+
+    Args:
+        points: ``(N, 3)`` world; K ``(3, 3)``, c2w ``(4, 4)``; shape: the image's ``(H, W)``.
+    Returns:
+        indices ``(M,)`` into ``points``, their pixels ``(M, 2)`` and z-depths ``(M,)``.
+    """
+    rot, origin = c2w[:3, :3], c2w[:3, 3]
+    cam = (points - origin) @ rot
+    z = cam[:, 2]
+    front = z > 1e-6
+    uv = (cam[front] / z[front, None]) @ K.T
+    idx = np.flatnonzero(front)
+    inside = (uv[:, 0] >= 0) & (uv[:, 0] < shape[1]) & (uv[:, 1] >= 0) & (uv[:, 1] < shape[0])
+    idx, uv = idx[inside], uv[inside, :2]
+    w = shape[1] // cell + 1
+    block = (uv[:, 1] // cell).astype(np.int64) * w + (uv[:, 0] // cell).astype(np.int64)
+    nearest = np.full(block.max() + 1 if len(block) else 0, np.inf)
+    np.minimum.at(nearest, block, z[idx])
+    keep = z[idx] <= nearest[block] * (1 + margin)
+    return idx[keep], uv[keep], z[idx][keep]
+
+
+def colour_regions(image: np.ndarray, stride: int, max_colour: float, min_cells: int) -> np.ndarray:
+    """``(h, w)`` labels of 4-connected grid cells of similar mean colour (-1: regions under
+    ``min_cells``), as :func:`~sparis.priors.planes.plane_regions` grows them with one normal."""
+    flat = np.zeros_like(image, dtype=np.float32)
+    flat[..., 2] = 1.0
+    colour, cell_n = cell_grid(image, flat, stride)
+    return plane_regions(
+        colour, cell_n, PlaneConfig(stride=stride, max_colour=max_colour, min_cells=min_cells)
+    )
+
+
+def find_scene_planes(
+    points: np.ndarray,
+    depth: np.ndarray,
+    normals: np.ndarray,
+    directions: np.ndarray,
+    config: ScenePlaneConfig,
+) -> np.ndarray:
+    """The scene's planes from all views' priors.
+
+    Args:
+        points: ``(N, 3)`` world prior points; depth ``(N,)`` their z-depth in their own view (the
+            inlier tolerance scales with it); normals ``(N, 3)`` their :func:`local_normals` (world
+            frame); directions ``(D, 3)`` unit main directions, world frame.
+    Returns:
+        ``(P, 5)`` rows ``(n, d, inliers)``: the plane ``n . X = d``, strongest first per direction.
+    """
+    out: list[np.ndarray] = []
+    need = max(config.min_points, config.min_share * len(points))
+    cos_min = np.cos(np.deg2rad(config.max_local_deg))
+    for n in directions:
+        offset = points @ n
+        free = np.abs(normals @ n) > cos_min
+        for _ in range(config.max_per_direction):
+            if free.sum() < need:
+                break
+            values = offset[free]
+            edges = np.arange(values.min(), values.max() + 2 * config.bin_m, config.bin_m)
+            hist, _ = np.histogram(values, edges)
+            window = np.convolve(hist, np.ones(2 * config.window_bins + 1), mode="same")
+            d = edges[int(np.argmax(window))] + config.bin_m / 2
+            for _ in range(2):  # the median of the inliers, twice: the peak's bin is coarse
+                inlier = free & (np.abs(offset - d) < config.inlier_rel * depth)
+                if not inlier.any():
+                    break
+                d = float(np.median(offset[inlier]))
+            if inlier.sum() < need:
+                break
+            out.append(np.concatenate([n, [d, inlier.sum()]]))
+            free &= ~inlier
+    return np.asarray(out).reshape(-1, 5)
+
+
+def paint_scene_planes(
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    normals: np.ndarray,
+    certainty: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    planes: np.ndarray,
+    shape: tuple[int, int],
+    stride: int,
+    config: ScenePlaneConfig,
+    taken: np.ndarray | None = None,
+) -> PlanePriors:
+    """One view's plane priors from the scene planes.
+
+    Args:
+        pixel ``(N, 2)``, depth ``(N,)`` (z, metres), normals ``(N, 3)`` (world, :func:`local_normals`),
+        certainty ``(N,)``: the prior points the view sees (:func:`visible_points`);
+        K ``(3, 3)``, c2w ``(4, 4)``: its camera; planes ``(P, 5)`` from :func:`find_scene_planes`;
+        shape: the image's ``(H, W)``; stride: the grid cell; taken: ``(h, w)`` bool cells that already
+        hold a plane prior (left as they are).
+    Returns:
+        one depth per painted cell centre, region ``SCENE_LABEL + plane index``.
+    """
+    h, w = shape[0] // stride, shape[1] // stride
+    empty = PlanePriors(
+        np.zeros((0, 2), np.float32),
+        np.zeros(0, np.float32),
+        np.zeros(0, np.float32),
+        np.zeros(0, np.int64),
+        0,
+    )
+    k = min(config.neighbours, len(depth))
+    if not len(planes) or k < config.min_votes:
+        return empty
+    rot, origin = c2w[:3, :3], c2w[:3, 3]
+    world = (_camera_rays(K, pixel) * depth[:, None]) @ rot.T + origin
+    n, d = planes[:, :3], planes[:, 3]
+    aligned = np.abs(normals @ n.T) > np.cos(np.deg2rad(config.max_local_deg))
+    on = (np.abs(world @ n.T - d) < config.inlier_rel * depth[:, None]) & aligned  # (N, P)
+    centres = cell_centres(h, w, stride)
+    dist, near = cKDTree(pixel).query(centres, k=k)
+    dist, near = dist.reshape(len(centres), k), near.reshape(len(centres), k)
+    votes = on[near].sum(1)  # (C, P)
+    best = np.argmax(votes, 1)
+    ok = (votes[np.arange(len(centres)), best] >= config.min_votes) & (
+        dist[:, 0] <= config.max_reach_cells * stride
+    )
+    if taken is not None:
+        ok &= ~taken.ravel()
+    rays = _camera_rays(K, centres)
+    n_c = n @ rot  # rows: each plane's normal in the camera frame (R^T n)
+    d_c = d - n @ origin
+    dot = (rays * n_c[best]).sum(1)
+    z = d_c[best] / np.where(np.abs(dot) > 1e-9, dot, 1e-9)
+    ok &= (np.abs(dot) / np.linalg.norm(rays, axis=1) >= config.min_cos) & (z > 0)
+    if not ok.any():
+        return empty
+    label = best[ok]
+    cert = np.zeros(len(planes), np.float32)
+    for p in np.unique(label):
+        cert[p] = config.certainty * np.median(certainty[on[:, p]]) if on[:, p].any() else 0.0
+    return PlanePriors(
+        centres[ok].astype(np.float32),
+        z[ok].astype(np.float32),
+        cert[label],
+        SCENE_LABEL + label.astype(np.int64),
+        len(np.unique(label)),
+    )
+
+
+def paint_regions(
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    normals: np.ndarray,
+    certainty: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    planes: np.ndarray,
+    labels: np.ndarray,
+    stride: int,
+    config: ScenePlaneConfig,
+    taken: np.ndarray,
+) -> PlanePriors:
+    """Whole colour regions onto the scene plane their priors lie on: a plain wall has priors only on
+    the pictures hung on it and along its edges, too far from most of its cells for
+    :func:`paint_scene_planes`, yet they fix its plane.
+
+    A region (of ``labels``, ``(h, w)``, -1 none) with no more than half its cells ``taken`` takes plane
+    ``p`` when, of the priors in its cells or one cell around them, at least ``region_min_priors`` lie
+    on ``p`` and they are ``region_min_share`` of them; its cells get ``p``'s depth (not the taken ones).
+    Args as :func:`paint_scene_planes`. Region labels: ``SCENE_LABEL + (p + 1) * h * w + region``.
+    """
+    h, w = labels.shape
+    empty = PlanePriors(
+        np.zeros((0, 2), np.float32),
+        np.zeros(0, np.float32),
+        np.zeros(0, np.float32),
+        np.zeros(0, np.int64),
+        0,
+    )
+    if not len(planes) or not len(depth) or (labels < 0).all():
+        return empty
+    rot, origin = c2w[:3, :3], c2w[:3, 3]
+    world = (_camera_rays(K, pixel) * depth[:, None]) @ rot.T + origin
+    n, d = planes[:, :3], planes[:, 3]
+    on = (np.abs(world @ n.T - d) < config.inlier_rel * depth[:, None]) & (
+        np.abs(normals @ n.T) > np.cos(np.deg2rad(config.max_local_deg))
+    )
+    cu = np.clip((pixel[:, 0] // stride).astype(int), 0, w - 1)
+    cv = np.clip((pixel[:, 1] // stride).astype(int), 0, h - 1)
+    # each prior counts for the regions of its cell and of the 8 cells around it
+    pad = np.pad(labels, 1, constant_values=-1)
+    around = np.stack([pad[cv + 1 + dy, cu + 1 + dx] for dy in (-1, 0, 1) for dx in (-1, 0, 1)], 1)
+    centres = cell_centres(h, w, stride)
+    rays = _camera_rays(K, centres)
+    n_c, d_c = n @ rot, d - n @ origin
+    flat = labels.ravel()
+    out_px, out_z, out_c, out_r = [], [], [], []
+    for region in np.unique(flat[flat >= 0]):
+        cells = np.flatnonzero(flat == region)
+        if taken.ravel()[cells].mean() > 0.5:
+            continue
+        mine = (around == region).any(1)
+        if mine.sum() < config.region_min_priors:
+            continue
+        votes = on[mine].sum(0)
+        p = int(np.argmax(votes))
+        if votes[p] < config.region_min_priors or votes[p] < config.region_min_share * mine.sum():
+            continue
+        cells = cells[~taken.ravel()[cells]]
+        dot = rays[cells] @ n_c[p]
+        z = d_c[p] / np.where(np.abs(dot) > 1e-9, dot, 1e-9)
+        ok = (np.abs(dot) / np.linalg.norm(rays[cells], axis=1) >= config.min_cos) & (z > 0)
+        if not ok.any():
+            continue
+        out_px.append(centres[cells[ok]])
+        out_z.append(z[ok])
+        out_c.append(np.full(ok.sum(), config.certainty * np.median(certainty[mine][on[mine, p]])))
+        out_r.append(np.full(ok.sum(), SCENE_LABEL + (p + 1) * h * w + int(region), np.int64))
+    if not out_px:
+        return empty
+    return PlanePriors(
+        np.concatenate(out_px).astype(np.float32),
+        np.concatenate(out_z).astype(np.float32),
+        np.concatenate(out_c).astype(np.float32),
+        np.concatenate(out_r),
+        len(out_px),
+    )
+
+
+def add_scene_planes(
+    planes: dict[int, PlanePriors],
+    priors: list,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    directions: np.ndarray,
+    shape: tuple[int, int],
+    plane_config: PlaneConfig,
+    config: ScenePlaneConfig,
+    images: dict[int, np.ndarray] | None = None,
+) -> tuple[dict[int, PlanePriors], np.ndarray]:
+    """Every view's plane priors with the scene planes painted into the cells they leave, after the
+    free-space check of :func:`~sparis.priors.planes.drop_free_space_regions`.
+
+    Args:
+        planes: view -> its plane priors so far; priors: the views'
+            :class:`~sparis.priors.build.ViewPriors`; K ``(V, 3, 3)``, c2w ``(V, 4, 4)``: all views;
+            directions ``(D, 3)``: the scene's main directions, world frame; shape: images' ``(H, W)``;
+            images: view -> ``(H, W, 3)`` colours for :func:`paint_regions` (None: cells near priors only).
+    Returns:
+        the merged plane priors and the scene planes ``(P, 5)`` (:func:`find_scene_planes`).
+    """
+    with_priors = [p for p in priors if len(p.depth)]
+    if not with_priors or not len(directions):
+        return planes, np.zeros((0, 5))
+    world, normals = [], []
+    for p in with_priors:
+        cam = _camera_rays(K[p.view], p.pixel) * p.depth[:, None]
+        rot = c2w[p.view][:3, :3]
+        world.append(cam @ rot.T + c2w[p.view][:3, 3])
+        normals.append(local_normals(cam, p.pixel, config.local_neighbours) @ rot.T)
+    world_all, normals_all = np.concatenate(world), np.concatenate(normals)
+    depth = np.concatenate([p.depth for p in with_priors])
+    certainty = np.concatenate([p.certainty for p in with_priors])
+    found = find_scene_planes(world_all, depth, normals_all, directions, config)
+    s = plane_config.stride
+    h, w = shape[0] // s, shape[1] // s
+    painted = {}
+    for p in with_priors:
+        taken = np.zeros((h, w), bool)
+        if p.view in planes:
+            own = planes[p.view].pixel
+            taken[(own[:, 1] // s).astype(int), (own[:, 0] // s).astype(int)] = True
+        # every view's priors that this view sees: a floor prior of one view supports the floor in all
+        idx, px, z = visible_points(
+            world_all, K[p.view], c2w[p.view], shape, config.zbuffer_px, config.zbuffer_rel
+        )
+        args = (px, z, normals_all[idx], certainty[idx], K[p.view], c2w[p.view], found)
+        new = paint_scene_planes(*args, shape, s, config, taken)
+        if config.region_colour is not None and images is not None:
+            cells = np.zeros((h, w), bool)
+            cells[(new.pixel[:, 1] // s).astype(int), (new.pixel[:, 0] // s).astype(int)] = True
+            labels = colour_regions(images[p.view], s, config.region_colour, config.region_min_cells)
+            new = merge_planes(new, paint_regions(*args, labels, s, config, taken | cells))
+        if len(new.depth):
+            painted[p.view] = new
+    seen = seen_depth(priors, planes, len(K), shape, s)
+    out = dict(planes)
+    for v, pl in drop_free_space_regions(painted, K, c2w, seen, plane_config).items():
+        out[v] = merge_planes(out.get(v), pl)
+    return out, found
