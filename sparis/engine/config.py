@@ -76,7 +76,7 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # 0.862 at 0.1, 0.892 at 1, 0.892 at 3). About 7.5 minutes of training on 2 cores.
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
-        loss=LossConfig(plane=0.05, surface_sdf=1.0),
+        loss=LossConfig(plane=0.05, surface_sdf=1.0, plane_normal=0.05),
         train=TrainConfig(
             iterations=700, rays=384, prior_rays=96, plane_rays=96, coarse_to_fine=0.5, start_levels=2
         ),

@@ -10,7 +10,7 @@ from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
 from sparis.models.batch import Group, Key, RayBatch, RayGroup
 from sparis.priors.build import ViewPriors
-from sparis.priors.planes import PlanePriors
+from sparis.priors.planes import PlanePriors, plane_normals
 
 
 class RaySampler:
@@ -43,6 +43,11 @@ class RaySampler:
         self.norm_from_world = torch.linalg.inv(world_from_norm)
         self.scale = float(self.norm_from_world[0, 0])
         self.height, self.width = next(iter(images.values())).shape[:2]
+        # each plane prior's plane normal, world frame (camera-frame normal rotated by c2w)
+        self.plane_normals = {
+            v: self._tensor(plane_normals(pl, K[v].cpu().numpy())) @ c2w[v, :3, :3].T.float()
+            for v, pl in planes.items()
+        }
 
     def _rays(self, view: int, pixels: torch.Tensor) -> RayGroup:
         """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
@@ -80,6 +85,7 @@ class RaySampler:
             z = torch.as_tensor(plane.depth[sel], device=self.device)
             batch.data[Key.PLANE_DEPTH] = self._ray_depth(z, group.dirs, view)
             batch.data[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
+            batch.data[Key.PLANE_NORMAL] = self.plane_normals[view][torch.as_tensor(sel, device=self.device)]
         return batch
 
     def _add_priors(self, batch: RayBatch, view: int, pri: ViewPriors, count: int) -> None:

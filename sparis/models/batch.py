@@ -35,6 +35,7 @@ class Key(StrEnum):
     WORLD_FROM_NORM = "world_from_norm"  #: (4, 4) normalised -> world (reprojection is in pixels)
     PLANE_DEPTH = "plane_depth"  #: (Q,) plane-prior ray depth of the plane rays
     PLANE_CERTAINTY = "plane_certainty"  #: (Q,)
+    PLANE_NORMAL = "plane_normal"  #: (Q, 3) the plane's unit normal, world frame (zero: unknown)
 
 
 @dataclass

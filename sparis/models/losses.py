@@ -23,6 +23,7 @@ class LossConfig:
     eikonal: float = 0.05  #: lambda_4, eikonal
     plane: float = 0.0  #: beyond the paper: relative depth to the plane priors (sparis.priors.planes)
     surface_sdf: float = 0.0  #: beyond the paper (Geo-NeuS): |SDF| at the prior points, normalised units
+    plane_normal: float = 0.0  #: beyond the paper: the normal loss (Eq. 15) on plane rays, to their plane
     depth_both_rays: bool = True  #: authors' code: depth loss on the reference and the source ray
     reprojection_both_ways: bool = True  #: authors' code: reprojection in both directions
     reprojection_l2: bool = True  #: authors' code: L2 pixel distance (paper: L1)
@@ -70,6 +71,14 @@ def normal_loss(pred: torch.Tensor, prior: torch.Tensor) -> torch.Tensor:
     """Eq. 15: L1 plus ``1 - cos`` between rendered and prior normals, ``(N, 3)`` each."""
     pred = torch.nn.functional.normalize(pred, dim=-1)
     return (pred - prior).abs().sum(-1).mean() + (1 - (pred * prior).sum(-1)).mean()
+
+
+def masked_normal_loss(pred: torch.Tensor, prior: torch.Tensor) -> torch.Tensor:
+    """:func:`normal_loss` over the rows whose prior is a normal: ``(N, 3)`` each, zero rows unknown."""
+    known = prior.norm(dim=-1) > 0.5
+    if not known.any():
+        return pred.sum() * 0.0
+    return normal_loss(pred[known], prior[known])
 
 
 def surface_sdf_loss(sdf: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
@@ -154,6 +163,10 @@ def total_loss(out: Outputs, batch: RayBatch, config: LossConfig) -> dict[str, t
     if config.plane > 0 and Key.PLANE_DEPTH in batch and len(batch[Key.PLANE_DEPTH]):
         terms["plane"] = config.plane * relative_depth_loss(
             out.rays[Group.PLANE]["depth"], batch[Key.PLANE_DEPTH], batch[Key.PLANE_CERTAINTY]
+        )
+    if config.plane_normal > 0 and Key.PLANE_NORMAL in batch and len(batch[Key.PLANE_NORMAL]):
+        terms["plane_normal"] = config.plane_normal * masked_normal_loss(
+            out.rays[Group.PLANE]["normal"], batch[Key.PLANE_NORMAL]
         )
     if config.surface_sdf > 0 and out.surface_sdf is not None and len(out.surface_sdf):
         terms["surface_sdf"] = config.surface_sdf * surface_sdf_loss(

@@ -24,7 +24,7 @@ from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig
 from sparis.priors.codec import PriorSet, read_priors, write_priors
 from sparis.priors.matching import MatcherConfig
-from sparis.priors.planes import PlaneConfig, PlanePriors
+from sparis.priors.planes import PlaneConfig, PlanePriors, plane_normals
 
 
 @pytest.fixture
@@ -405,6 +405,18 @@ def test_plane_priors_are_stored_by_the_priors_stage_and_trained_only_when_weigh
     assert len(batch) == cfg.train.rays + 2 * cfg.train.prior_rays + 16
     assert list(batch.groups) == [Group.RGB, Group.PRIOR_REF, Group.PRIOR_SRC, Group.PLANE]
     assert "plane" in trainer.step()
+    # each plane ray carries its plane's normal in the world frame: the region's plane, rotated by
+    # c2w, which the tiny scene's exact normal maps confirm at the cells (camera frame there)
+    normals = trainer.sampler.plane_normals[view].numpy()
+    R = tiny_bundle.c2w[view][:3, :3]
+    np.testing.assert_allclose(normals, plane_normals(got, tiny_bundle.K[view]) @ R.T, atol=1e-5)
+    exact = tiny_bundle.extra("normals", view)[got.pixel[:, 1].astype(int), got.pixel[:, 0].astype(int)]
+    assert np.median((normals @ R * exact).sum(-1)) > np.cos(np.radians(3))
+    assert batch[Key.PLANE_NORMAL].shape == (16, 3)
+    cfg = dataclasses.replace(cfg, loss=dataclasses.replace(cfg.loss, plane_normal=0.05))
+    trainer = Trainer(tiny_bundle, cfg)
+    trainer.views = [view]
+    assert "plane_normal" in trainer.step()
 
 
 def test_priors_marked_off_their_plane_leave_the_training_set_only_with_planes(tiny_bundle):

@@ -33,3 +33,18 @@ def test_reprojection_loss_is_nan_free_for_points_behind_or_on_the_camera():
     assert (points.grad[1:] == 0).all()  # the masked points get no gradient
     # d|uv - t| / dx at the first point: f / z * (u - t_u) / err = 100 / 2 * 3 / 5 = 30
     assert torch.isclose(points.grad[0, 0], torch.tensor(30.0))
+
+
+def test_masked_normal_loss_counts_only_rows_with_a_normal():
+    from sparis.models.losses import masked_normal_loss, normal_loss
+
+    pred = torch.tensor([[0.0, 0.0, 2.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], requires_grad=True)
+    prior = torch.tensor([[0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    # row 0 agrees (0), row 1 has no prior, row 2 is 90 degrees off: L1 |(0,1,-1)| = 2 plus 1 - cos = 1
+    loss = masked_normal_loss(pred, prior)
+    assert torch.isclose(loss, torch.tensor(1.5))
+    assert torch.isclose(loss, normal_loss(pred[[0, 2]], prior[[0, 2]]))
+    loss.backward()
+    assert pred.grad is not None and not pred.grad[1].any()  # the unknown row gets no gradient
+    none = masked_normal_loss(pred, torch.zeros(3, 3))
+    assert none.item() == 0.0 and none.requires_grad
