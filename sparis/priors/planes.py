@@ -61,6 +61,12 @@ class PlanePriors:
     off_plane: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     off_region: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  #: (M,) their regions
 
+    @classmethod
+    def empty(cls) -> PlanePriors:
+        """No plane priors."""
+        f32 = np.zeros(0, np.float32)
+        return cls(np.zeros((0, 2), np.float32), f32, f32.copy(), np.zeros(0, np.int64), 0)
+
     def subset(self, keep: np.ndarray) -> PlanePriors:
         region = self.region[keep]
         off = np.isin(self.off_region, region)
@@ -148,13 +154,7 @@ def plane_priors(
     colour, cell_n = cell_grid(image, normals, s)
     labels = plane_regions(colour, cell_n, config)
     h, w = labels.shape
-    empty = PlanePriors(
-        np.zeros((0, 2), np.float32),
-        np.zeros(0, np.float32),
-        np.zeros(0, np.float32),
-        np.zeros(0, np.int64),
-        0,
-    )
+    empty = PlanePriors.empty()
     if len(depth) == 0 or (labels < 0).all():
         return empty
     cu, cv = (

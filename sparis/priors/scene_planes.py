@@ -164,6 +164,23 @@ def find_scene_planes(
     return np.asarray(out).reshape(-1, 5)
 
 
+def _on_planes(
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    normals: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    planes: np.ndarray,
+    config: ScenePlaneConfig,
+) -> np.ndarray:
+    """``(N, P)`` which prior points (pixels, z-depths, world local normals of one view) lie on which
+    plane: within ``inlier_rel`` of their depth, their local normal within ``max_local_deg``."""
+    world = (_camera_rays(K, pixel) * depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
+    n, d = planes[:, :3], planes[:, 3]
+    aligned = np.abs(normals @ n.T) > np.cos(np.deg2rad(config.max_local_deg))
+    return (np.abs(world @ n.T - d) < config.inlier_rel * depth[:, None]) & aligned
+
+
 def paint_scene_planes(
     pixel: np.ndarray,
     depth: np.ndarray,
@@ -189,21 +206,13 @@ def paint_scene_planes(
         one depth per painted cell centre, region ``SCENE_LABEL + plane index``.
     """
     h, w = shape[0] // stride, shape[1] // stride
-    empty = PlanePriors(
-        np.zeros((0, 2), np.float32),
-        np.zeros(0, np.float32),
-        np.zeros(0, np.float32),
-        np.zeros(0, np.int64),
-        0,
-    )
+    empty = PlanePriors.empty()
     k = min(config.neighbours, len(depth))
     if not len(planes) or k < config.min_votes:
         return empty
     rot, origin = c2w[:3, :3], c2w[:3, 3]
-    world = (_camera_rays(K, pixel) * depth[:, None]) @ rot.T + origin
+    on = _on_planes(pixel, depth, normals, K, c2w, planes, config)  # (N, P)
     n, d = planes[:, :3], planes[:, 3]
-    aligned = np.abs(normals @ n.T) > np.cos(np.deg2rad(config.max_local_deg))
-    on = (np.abs(world @ n.T - d) < config.inlier_rel * depth[:, None]) & aligned  # (N, P)
     centres = cell_centres(h, w, stride)
     dist, near = cKDTree(pixel).query(centres, k=k)
     dist, near = dist.reshape(len(centres), k), near.reshape(len(centres), k)
@@ -258,21 +267,12 @@ def paint_regions(
     Args as :func:`paint_scene_planes`. Region labels: ``SCENE_LABEL + (p + 1) * h * w + region``.
     """
     h, w = labels.shape
-    empty = PlanePriors(
-        np.zeros((0, 2), np.float32),
-        np.zeros(0, np.float32),
-        np.zeros(0, np.float32),
-        np.zeros(0, np.int64),
-        0,
-    )
+    empty = PlanePriors.empty()
     if not len(planes) or not len(depth) or (labels < 0).all():
         return empty
     rot, origin = c2w[:3, :3], c2w[:3, 3]
-    world = (_camera_rays(K, pixel) * depth[:, None]) @ rot.T + origin
+    on = _on_planes(pixel, depth, normals, K, c2w, planes, config)  # (N, P)
     n, d = planes[:, :3], planes[:, 3]
-    on = (np.abs(world @ n.T - d) < config.inlier_rel * depth[:, None]) & (
-        np.abs(normals @ n.T) > np.cos(np.deg2rad(config.max_local_deg))
-    )
     cu = np.clip((pixel[:, 0] // stride).astype(int), 0, w - 1)
     cv = np.clip((pixel[:, 1] // stride).astype(int), 0, h - 1)
     # each prior counts for the regions of its cell and of the 8 cells around it
