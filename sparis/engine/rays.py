@@ -10,6 +10,7 @@ from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
 from sparis.models.batch import Group, Key, RayBatch, RayGroup
 from sparis.priors.build import ViewPriors
+from sparis.priors.mvs import StereoPriors
 from sparis.priors.planes import PlanePriors, plane_normals
 
 
@@ -18,7 +19,8 @@ class RaySampler:
 
     Args:
         images: view -> ``(H, W, 3)`` float colours in [0, 1]; normals: view -> ``(H, W, 3)`` world-frame
-            normal maps, or None; priors, planes: view -> its triangulated and plane priors; K ``(V, 3, 3)``,
+            normal maps, or None; priors, planes, stereo: view -> its triangulated, plane and stereo
+            priors; K ``(V, 3, 3)``,
             c2w ``(V, 4, 4)``: all bundle views, world frame; world_from_norm ``(4, 4)``.
         rng: the one random stream of the run (checkpointed with it).
     """
@@ -30,13 +32,14 @@ class RaySampler:
         normals: dict[int, torch.Tensor] | None,
         priors: dict[int, ViewPriors],
         planes: dict[int, PlanePriors],
+        stereo: dict[int, StereoPriors],
         K: torch.Tensor,
         c2w: torch.Tensor,
         world_from_norm: torch.Tensor,
         rng: np.random.Generator,
     ):
         self.views, self.images, self.normals = views, images, normals
-        self.priors, self.planes = priors, planes
+        self.priors, self.planes, self.stereo = priors, planes, stereo
         self.K, self.c2w, self.rng = K, c2w, rng
         self.device = K.device
         self.world_from_norm = world_from_norm
@@ -62,9 +65,10 @@ class RaySampler:
     def _tensor(self, a: np.ndarray) -> torch.Tensor:
         return torch.as_tensor(a, device=self.device).float()
 
-    def sample(self, rays: int, prior_rays: int, plane_rays: int) -> RayBatch:
+    def sample(self, rays: int, prior_rays: int, plane_rays: int, stereo_rays: int = 0) -> RayBatch:
         """One batch: ``rays`` colour rays of a random view, ``prior_rays`` of its priors (each with its
-        source ray) and ``plane_rays`` of its plane priors, where it has them."""
+        source ray), ``plane_rays`` of its plane priors and ``stereo_rays`` of its stereo priors, where
+        it has them."""
         view = int(self.rng.choice(self.views))
         idx = torch.as_tensor(self.rng.integers(0, self.width * self.height, rays), device=self.device)
         pix = torch.stack([idx % self.width, idx // self.width], -1).float()
@@ -86,6 +90,13 @@ class RaySampler:
             batch.data[Key.PLANE_DEPTH] = self._ray_depth(z, group.dirs, view)
             batch.data[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
             batch.data[Key.PLANE_NORMAL] = self.plane_normals[view][torch.as_tensor(sel, device=self.device)]
+        stereo = self.stereo.get(view)
+        if stereo is not None and len(stereo.depth) and stereo_rays > 0:
+            sel = self.rng.integers(0, len(stereo.depth), stereo_rays)
+            group = self._rays(view, self._tensor(stereo.pixel[sel]))
+            batch.groups[Group.STEREO] = group
+            batch.data[Key.STEREO_DEPTH] = self._ray_depth(self._tensor(stereo.depth[sel]), group.dirs, view)
+            batch.data[Key.STEREO_CERTAINTY] = self._tensor(stereo.certainty[sel])
         return batch
 
     def _add_priors(self, batch: RayBatch, view: int, pri: ViewPriors, count: int) -> None:

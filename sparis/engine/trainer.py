@@ -94,7 +94,8 @@ class Trainer:
         stored = read_priors(bundle)
         self.normals = self._world_normals(self._normal_maps(stored))
         use_planes = config.loss.plane > 0 and config.train.plane_rays > 0
-        self.prior_set = stored.for_training(use_planes)
+        use_stereo = config.loss.stereo > 0 and config.train.stereo_rays > 0
+        self.prior_set = stored.for_training(use_planes, use_stereo)
         self.priors, self.planes = self.prior_set.triangulated, self.prior_set.plane
         self.sampler = RaySampler(
             self.views,
@@ -102,6 +103,7 @@ class Trainer:
             self.normals,
             self.priors,
             self.planes,
+            self.prior_set.stereo,
             self.K,
             self.c2w,
             self.world_from_norm,
@@ -140,7 +142,7 @@ class Trainer:
 
     def batch(self) -> RayBatch:
         cfg = self.config.train
-        return self.sampler.sample(cfg.rays, cfg.prior_rays, cfg.plane_rays)
+        return self.sampler.sample(cfg.rays, cfg.prior_rays, cfg.plane_rays, cfg.stereo_rays)
 
     # --- optimisation ------------------------------------------------------------------------------
 

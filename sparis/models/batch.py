@@ -17,6 +17,7 @@ class Group(StrEnum):
     PRIOR_REF = "prior_ref"  #: rays through the reference view's prior pixels
     PRIOR_SRC = "prior_src"  #: rays through their matched pixels in the source view
     PLANE = "plane"  #: rays through the reference view's plane-prior pixels
+    STEREO = "stereo"  #: rays through the reference view's stereo-prior pixels
 
 
 class Key(StrEnum):
@@ -36,6 +37,8 @@ class Key(StrEnum):
     PLANE_DEPTH = "plane_depth"  #: (Q,) plane-prior ray depth of the plane rays
     PLANE_CERTAINTY = "plane_certainty"  #: (Q,)
     PLANE_NORMAL = "plane_normal"  #: (Q, 3) the plane's unit normal, world frame (zero: unknown)
+    STEREO_DEPTH = "stereo_depth"  #: (S,) stereo-prior ray depth of the stereo rays (normalised units)
+    STEREO_CERTAINTY = "stereo_certainty"  #: (S,)
 
 
 @dataclass

@@ -24,6 +24,7 @@ class LossConfig:
     plane: float = 0.0  #: beyond the paper: relative depth to the plane priors (sparis.priors.planes)
     surface_sdf: float = 0.0  #: beyond the paper (Geo-NeuS): |SDF| at the prior points, normalised units
     plane_normal: float = 0.0  #: beyond the paper: the normal loss (Eq. 15) on plane rays, to their plane
+    stereo: float = 0.0  #: beyond the paper: relative depth to the stereo priors (sparis.priors.mvs)
     depth_both_rays: bool = True  #: authors' code: depth loss on the reference and the source ray
     reprojection_both_ways: bool = True  #: authors' code: reprojection in both directions
     reprojection_l2: bool = True  #: authors' code: L2 pixel distance (paper: L1)
@@ -103,24 +104,28 @@ SURFACE_GROUPS = (
     (Group.PRIOR_REF, Key.PRIOR_DEPTH),
     (Group.PRIOR_SRC, Key.PRIOR_DEPTH_SRC),
     (Group.PLANE, Key.PLANE_DEPTH),
+    (Group.STEREO, Key.STEREO_DEPTH),
 )
 
 
 def surface_points(batch: RayBatch) -> torch.Tensor:
-    """The prior surface points of a batch, ``(2P + Q, 3)`` normalised frame: each prior ray (reference,
-    then source) and each plane ray at its prior depth, in the order :func:`surface_weights` uses."""
+    """The prior surface points of a batch, ``(2P + Q + S, 3)`` normalised frame: each prior ray
+    (reference, then source), each plane ray and each stereo ray at its prior depth, in the order
+    :func:`surface_weights` uses."""
     parts = [batch.groups[g].at(batch[k]) for g, k in SURFACE_GROUPS if k in batch and g in batch.groups]
     return torch.cat(parts) if parts else batch.rays().origins[:0]
 
 
 def surface_weights(batch: RayBatch, config: LossConfig) -> torch.Tensor:
-    """``(2P + Q,)`` weights of :func:`surface_points`: certainty (times the epipolar weight) per prior."""
+    """``(2P + Q + S,)`` weights of :func:`surface_points`: certainty (times the epipolar weight)."""
     parts = []
     if Key.PRIOR_DEPTH in batch:
         w = prior_weight(batch, config)
         parts += [w, w]
     if Key.PLANE_DEPTH in batch:
         parts.append(batch[Key.PLANE_CERTAINTY])
+    if Key.STEREO_DEPTH in batch:
+        parts.append(batch[Key.STEREO_CERTAINTY])
     return torch.cat(parts) if parts else batch.rays().origins[:0, 0]
 
 
@@ -163,6 +168,10 @@ def total_loss(out: Outputs, batch: RayBatch, config: LossConfig) -> dict[str, t
     if config.plane > 0 and Key.PLANE_DEPTH in batch and len(batch[Key.PLANE_DEPTH]):
         terms["plane"] = config.plane * relative_depth_loss(
             out.rays[Group.PLANE]["depth"], batch[Key.PLANE_DEPTH], batch[Key.PLANE_CERTAINTY]
+        )
+    if config.stereo > 0 and Key.STEREO_DEPTH in batch and len(batch[Key.STEREO_DEPTH]):
+        terms["stereo"] = config.stereo * relative_depth_loss(
+            out.rays[Group.STEREO]["depth"], batch[Key.STEREO_DEPTH], batch[Key.STEREO_CERTAINTY]
         )
     if config.plane_normal > 0 and Key.PLANE_NORMAL in batch and len(batch[Key.PLANE_NORMAL]):
         terms["plane_normal"] = config.plane_normal * masked_normal_loss(

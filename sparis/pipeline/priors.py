@@ -24,12 +24,14 @@ from sparis.priors.build import (
     pixel_points_world,
     select_pairs,
     verify_matches,
+    view_points_world,
 )
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
 from sparis.priors.geonormals import scene_directions, scene_geometry_normals
 from sparis.priors.matching import make_matcher
 from sparis.priors.multiview import multiview_priors, triangulate_tracks
+from sparis.priors.mvs import StereoPriors, stereo_depths
 from sparis.priors.normals import OnnxNormalEstimator
 from sparis.priors.planes import PlaneConfig, PlanePriors, view_plane_priors
 from sparis.priors.scene_planes import add_scene_planes
@@ -90,6 +92,12 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         points = triangulate_tracks(tracks, views, K, c2w, mv)
         priors, multiview = multiview_priors(priors, points, K, c2w, mv)
         multiview["tracks"] = len(points.centre)
+    images = {v: bundle.image(v).astype(np.float32) / np.float32(255.0) for v in views}
+    stereo: dict[int, StereoPriors] = {}
+    if config.stereo is not None:
+        seen = {p.view: (view_points_world(p, K, c2w), p.depth) for p in priors}
+        depth_maps = stereo_depths(images, K, c2w, seen, config.stereo)
+        stereo = {v: StereoPriors.from_map(m) for v, m in depth_maps.items()}
     estimated: dict[int, np.ndarray] = {}
     if normal_model is not None:
         estimator = OnnxNormalEstimator(normal_model)
@@ -98,7 +106,6 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     planes: dict[int, PlanePriors] = {}
     if config.planes and normal_source == "none" and config.geometry_normals:
         normal_source = "geometry"
-        images = {v: bundle.image(v).astype(np.float32) / np.float32(255.0) for v in views}
         geo = config.geometry_normals
         own = {p.view: (p.pixel, p.depth) for p in priors}
         directions = scene_directions(images, K, c2w, own, config.planes, geo)
@@ -119,7 +126,8 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     summary["normal_source"] = normal_source
     summary["multiview"] = multiview
     summary["plane_prior_pixels"] = int(sum(len(p.depth) for p in planes.values()))
-    prior_set = PriorSet({p.view: p for p in priors}, planes, estimated)
+    summary["stereo"] = _stereo_summary(bundle, stereo)
+    prior_set = PriorSet({p.view: p for p in priors}, planes, estimated, stereo=stereo)
     info = {"config": asdict(config), "seconds": round(seconds, 3), "view_stats": stats, "summary": summary}
     write_priors(bundle, prior_set, info)
     return summary
@@ -175,6 +183,19 @@ def _view_stats(
     return stats, pooled
 
 
+def _stereo_summary(bundle: Bundle, stereo: dict[int, StereoPriors]) -> dict[str, Any]:
+    """Stereo priors: how many (all, and the fewest of a view) and, with GT depth, how accurate."""
+    counts = [len(s.depth) for s in stereo.values()]
+    out: dict[str, Any] = {"pixels": int(sum(counts)), "min_view_pixels": int(min(counts)) if counts else 0}
+    depth = bundle.extra("depth")
+    if depth is not None and stereo:
+        _, pooled = sample_accuracy(
+            {v: (s.pixel, s.depth) for v, s in stereo.items()}, {v: depth[v] for v in stereo}
+        )
+        out["gt"] = pooled
+    return out
+
+
 def _prior_summary(stats: list[dict[str, Any]], pooled: dict[str, Any] | None) -> dict[str, Any]:
     pixels = [s["prior_pixels"] for s in stats]
     out: dict[str, Any] = {
@@ -195,7 +216,7 @@ def _prior_summary(stats: list[dict[str, Any]], pooled: dict[str, Any] | None) -
 
 def export_prior_points(bundle: Bundle, path: Path) -> Path:
     """Write every prior of a bundle as a PLY of world points (metres) with certainty, weight, view and
-    ``kind`` (the index into ``sparis.priors.codec.KINDS``: 0 triangulated, 1 plane)."""
+    ``kind`` (the index into ``sparis.priors.codec.KINDS``: 0 triangulated, 1 plane, 2 stereo)."""
     prior_set = read_priors(bundle)
     K, c2w = bundle.K, bundle.c2w
     rows: list[tuple[int, int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
@@ -203,6 +224,8 @@ def export_prior_points(bundle: Bundle, path: Path) -> Path:
         rows.append((KINDS.index("triangulated"), p.view, p.pixel, p.depth, p.certainty, p.weight))
     for v, pl in prior_set.plane.items():
         rows.append((KINDS.index("plane"), v, pl.pixel, pl.depth, pl.certainty, np.ones_like(pl.certainty)))
+    for v, st in prior_set.stereo.items():
+        rows.append((KINDS.index("stereo"), v, st.pixel, st.depth, st.certainty, np.ones_like(st.certainty)))
     points, colours = [], []
     for _, view, pixel, depth, _, _ in rows:
         points.append(pixel_points_world(view, pixel, depth, K, c2w))

@@ -20,6 +20,7 @@ from sparis.priors.angular import angular_score, choose_source
 from sparis.priors.geonormals import GeometryNormalConfig
 from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
 from sparis.priors.multiview import MultiViewConfig
+from sparis.priors.mvs import MVSConfig
 from sparis.priors.planes import PlaneConfig
 from sparis.priors.weights import epipolar_weight
 
@@ -50,6 +51,8 @@ class PriorConfig:
     geometry_normals: GeometryNormalConfig | None = field(default_factory=GeometryNormalConfig)
     #: depths of points matched in 3+ views from all of them (sparis.priors.multiview; None: two-view)
     multiview: MultiViewConfig | None = field(default_factory=MultiViewConfig)
+    #: dense plane-sweep stereo depths from the known poses (sparis.priors.mvs; None: none)
+    stereo: MVSConfig | None = field(default_factory=MVSConfig)
 
 
 @dataclass

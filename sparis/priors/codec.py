@@ -10,6 +10,8 @@ Layout (``docs/bundle.md``)::
       plane/        one record per view with plane priors (:class:`~sparis.priors.planes.PlanePriors`),
                     ``views`` (R,) the view of each record
       normals       (K, H, W, 3) float16 estimated camera-frame normal maps of ``normal_views``
+      stereo/       one record per view with stereo depths (:class:`~sparis.priors.mvs.StereoPriors`),
+                    ``views`` (S,) the view of each record (absent in bundles from before it)
 
 A prior kind is a subgroup of ``priors/`` and a field of :class:`PriorSet`; the loss term that uses it
 is gated by its weight (docs/architecture.md: adding a prior type).
@@ -25,11 +27,12 @@ import zarr
 
 from sparis.data.bundle import Bundle, read_array, read_attr, read_records, write_array, write_records
 from sparis.priors.build import PairMatches, ViewPriors
+from sparis.priors.mvs import StereoPriors
 from sparis.priors.planes import PlanePriors
 
 MATCHES, PRIORS = "matches", "priors"
 #: The prior kinds of a :class:`PriorSet`, as stored (subgroups of ``priors/``).
-KINDS = ("triangulated", "plane")
+KINDS = ("triangulated", "plane", "stereo")
 
 
 @dataclass
@@ -40,14 +43,16 @@ class PriorSet:
     plane: dict[int, PlanePriors] = field(default_factory=dict)  #: depths of plane regions (normal maps)
     normals: dict[int, np.ndarray] = field(default_factory=dict)  #: estimated (H, W, 3) camera-frame maps
     drop_off_plane: bool = True  #: the plane config's rule, applied by :meth:`for_training`
+    stereo: dict[int, StereoPriors] = field(default_factory=dict)  #: dense stereo depths (sparis.priors.mvs)
 
-    def for_training(self, use_planes: bool) -> PriorSet:
-        """The priors a run uses: without plane priors when their loss is off; with them, less the
-        triangulated priors inside a plane's region but off its plane when ``drop_off_plane`` (mostly
-        wrong: on seed 8, 75 % are off the GT depth by more than 3 %, against 1 % of those on their
-        plane)."""
+    def for_training(self, use_planes: bool, use_stereo: bool = False) -> PriorSet:
+        """The priors a run uses: without plane (stereo) priors when their loss is off; with plane priors,
+        less the triangulated priors inside a plane's region but off its plane when ``drop_off_plane``
+        (mostly wrong: on seed 8, 75 % are off the GT depth by more than 3 %, against 1 % of those on
+        their plane)."""
+        stereo = dict(self.stereo) if use_stereo else {}
         if not use_planes:
-            return PriorSet(dict(self.triangulated), {}, self.normals, self.drop_off_plane)
+            return PriorSet(dict(self.triangulated), {}, self.normals, self.drop_off_plane, stereo)
         tri = dict(self.triangulated)
         if self.drop_off_plane:
             for v, plane in self.plane.items():
@@ -55,19 +60,19 @@ class PriorSet:
                     keep = np.ones(len(tri[v].depth), bool)
                     keep[plane.off_plane] = False
                     tri[v] = tri[v].subset(keep)
-        return PriorSet(tri, dict(self.plane), self.normals, self.drop_off_plane)
+        return PriorSet(tri, dict(self.plane), self.normals, self.drop_off_plane, stereo)
 
     def depth_points(self) -> list[ViewPriors]:
-        """Each view's triangulated priors with its plane priors' pixels and depths appended (for fusion:
-        the warm start's TSDF)."""
+        """Each view's triangulated priors with its plane and stereo priors' pixels and depths appended
+        (for fusion: the warm start's TSDF)."""
         out = []
         for v, pri in self.triangulated.items():
-            plane = self.plane.get(v)
-            if plane is not None:
+            extra = [p for p in (self.plane.get(v), self.stereo.get(v)) if p is not None]
+            if extra:
                 pri = replace(
                     pri,
-                    pixel=np.concatenate([pri.pixel, plane.pixel]),
-                    depth=np.concatenate([pri.depth, plane.depth]),
+                    pixel=np.concatenate([pri.pixel, *(p.pixel for p in extra)]),
+                    depth=np.concatenate([pri.depth, *(p.depth for p in extra)]),
                 )
             out.append(pri)
         return out
@@ -123,6 +128,9 @@ def write_priors(bundle: Bundle, priors: PriorSet, info: dict[str, Any]) -> None
         plane = g.create_group("plane")
         write_records(plane, list(priors.plane.values()))
         write_array(plane, "views", np.array(list(priors.plane), dtype=np.int64))
+        stereo = g.create_group("stereo")
+        write_records(stereo, list(priors.stereo.values()))
+        write_array(stereo, "views", np.array(list(priors.stereo), dtype=np.int64))
         if priors.normals:
             views = list(priors.normals)
             write_array(g, "normals", np.stack([priors.normals[v] for v in views]).astype(np.float16), True)
@@ -154,12 +162,18 @@ def read_priors(bundle: Bundle) -> PriorSet:
     if "normals" in g:
         est = read_array(g, "normals")
         normals = {int(v): est[i].astype(np.float32) for i, v in enumerate(read_attr(g, "normal_views"))}
+    stereo: dict[int, StereoPriors] = {}
+    if "stereo" in g:
+        stereo_group = _group(g, "stereo")
+        views = read_array(stereo_group, "views").tolist()
+        stereo = dict(zip(views, read_records(stereo_group, StereoPriors), strict=True))
     plane_config = (read_attr(g, "config", {}) or {}).get("planes") or {}
     return PriorSet(
         {p.view: p for p in tri},
         dict(zip(plane_views, planes, strict=True)),
         normals,
         bool(plane_config.get("drop_off_plane", True)),
+        stereo,
     )
 
 
