@@ -104,22 +104,27 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         estimated = {v: estimator.estimate(bundle.image(v)).astype(np.float16) for v in views}
     normal_source = "onnx" if estimated else ("input" if bundle.has_extra("normals") else "none")
     planes: dict[int, PlanePriors] = {}
+    stride = config.stereo.plane_stride if config.stereo is not None else 0
+    fitted = with_stereo(priors, stereo, stride) if stride else priors
     if config.planes and normal_source == "none" and config.geometry_normals:
         normal_source = "geometry"
         geo = config.geometry_normals
-        own = {p.view: (p.pixel, p.depth) for p in priors}
+        own = {p.view: (p.pixel, p.depth) for p in fitted}
         directions = scene_directions(images, K, c2w, own, config.planes, geo)
         maps = scene_geometry_normals(images, K, c2w, own, config.planes, geo, directions)
         by_colour = (geo.max_colour or config.planes.max_colour) if geo.propagate_by_colour else None
         plane_config = replace(config.planes, max_free_fraction=geo.max_free_fraction)
-        planes = view_plane_priors(priors, maps, images, K, c2w, plane_config, by_colour) if maps else {}
+        planes = view_plane_priors(fitted, maps, images, K, c2w, plane_config, by_colour) if maps else {}
         if geo.scene_planes is not None:
             shape = next(iter(images.values())).shape[:2]
             planes, _ = add_scene_planes(
-                planes, priors, K, c2w, directions, shape, plane_config, geo.scene_planes, images
+                planes, fitted, K, c2w, directions, shape, plane_config, geo.scene_planes, images
             )
     elif config.planes:
-        planes = bundle_plane_priors(bundle, priors, views, estimated, config.planes)
+        planes = bundle_plane_priors(bundle, fitted, views, estimated, config.planes)
+    if fitted is not priors:
+        own_count = {p.view: len(p.depth) for p in priors}
+        planes = {v: pl.off_plane_below(own_count.get(v, 0)) for v, pl in planes.items()}
     seconds = time.perf_counter() - start
     stats, pooled = _view_stats(bundle, priors, planes)
     summary = _prior_summary(stats, pooled)
@@ -131,6 +136,33 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     info = {"config": asdict(config), "seconds": round(seconds, 3), "view_stats": stats, "summary": summary}
     write_priors(bundle, prior_set, info)
     return summary
+
+
+def with_stereo(priors: list[ViewPriors], stereo: dict[int, StereoPriors], stride: int) -> list[ViewPriors]:
+    """Each view's priors with every ``stride``-th of its stereo depths appended (pixel, depth and
+    certainty; the source-side arrays padded), for the plane fits: the appended rows come after the
+    view's own, so off-plane indices below its own count still name triangulated priors."""
+    out = []
+    for p in priors:
+        st = stereo.get(p.view)
+        if st is None or not len(st.depth):
+            out.append(p)
+            continue
+        pixel, depth, cert = st.pixel[::stride], st.depth[::stride], st.certainty[::stride]
+        pad = np.zeros(len(depth), np.float32)
+        out.append(
+            replace(
+                p,
+                pixel=np.concatenate([p.pixel, pixel]),
+                pixel_src=np.concatenate([p.pixel_src, pixel]),
+                depth=np.concatenate([p.depth, depth]),
+                depth_src=np.concatenate([p.depth_src, depth]),
+                certainty=np.concatenate([p.certainty, cert]),
+                weight=np.concatenate([p.weight, pad + 1]),
+                angle_deg=np.concatenate([p.angle_deg, pad]),
+            )
+        )
+    return out
 
 
 def bundle_plane_priors(

@@ -42,6 +42,7 @@ class MVSConfig:
     max_reprojection_px: float = 1.0  #: agreement: back within this (working pixels) ...
     max_relative_depth: float = 0.01  #: ... and this relative depth difference
     range_margin: float = 0.25  #: the depth range: the priors' 2-98 % range widened by this fraction
+    plane_stride: int = 4  #: every so many stereo depths join the plane fits (0: none)
 
 
 @dataclass

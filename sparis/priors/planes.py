@@ -67,6 +67,12 @@ class PlanePriors:
         f32 = np.zeros(0, np.float32)
         return cls(np.zeros((0, 2), np.float32), f32, f32.copy(), np.zeros(0, np.int64), 0)
 
+    def off_plane_below(self, n: int) -> PlanePriors:
+        """These priors with only the off-plane indices below ``n`` (the view's own triangulated priors,
+        when the plane fits ran on more points than those)."""
+        keep = self.off_plane < n
+        return replace(self, off_plane=self.off_plane[keep], off_region=self.off_region[keep])
+
     def subset(self, keep: np.ndarray) -> PlanePriors:
         region = self.region[keep]
         off = np.isin(self.off_region, region)

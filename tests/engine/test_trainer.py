@@ -24,6 +24,7 @@ from sparis.pipeline.views import run_sampling
 from sparis.priors.build import PriorConfig
 from sparis.priors.codec import PriorSet, read_priors, write_priors
 from sparis.priors.matching import MatcherConfig
+from sparis.priors.mvs import StereoPriors
 from sparis.priors.planes import PlaneConfig, PlanePriors, plane_normals
 
 
@@ -417,6 +418,68 @@ def test_plane_priors_are_stored_by_the_priors_stage_and_trained_only_when_weigh
     trainer = Trainer(tiny_bundle, cfg)
     trainer.views = [view]
     assert "plane_normal" in trainer.step()
+
+
+def test_stereo_priors_round_trip_and_train_as_their_own_rays_only_when_weighted(tiny_bundle):
+    dense = _dense_priors(tiny_bundle)
+    # stand-in stereo depths: every other pixel of each view at its GT depth, certainty 0.8
+    ys, xs = np.mgrid[0:32:2, 0:32:2]
+    pixel = np.stack([xs.ravel(), ys.ravel()], -1).astype(np.float32)
+    stereo = {
+        v: StereoPriors(
+            pixel,
+            tiny_bundle.extra("depth", v)[ys.ravel(), xs.ravel()].astype(np.float32),
+            np.full(len(pixel), 0.8, np.float32),
+        )
+        for v in dense
+    }
+    write_priors(tiny_bundle, PriorSet(dense, stereo=stereo), {"config": {}})
+    back = read_priors(tiny_bundle)
+    assert set(back.stereo) == set(stereo)
+    for v, st in stereo.items():
+        for name in ("pixel", "depth", "certainty"):
+            np.testing.assert_array_equal(getattr(back.stereo[v], name), getattr(st, name))
+    # the warm start's fusion sees them appended to the triangulated ones
+    fused = {p.view: p for p in back.depth_points()}
+    assert all(len(fused[v].depth) == len(dense[v].depth) + len(pixel) for v in dense)
+    # a bundle from before stereo priors has no such group: it reads as none
+    group = tiny_bundle.require("priors")
+    del group["stereo"]
+    assert read_priors(tiny_bundle).stereo == {} and set(read_priors(tiny_bundle).triangulated) == set(dense)
+    write_priors(tiny_bundle, PriorSet(dense, stereo=stereo), {"config": {}})
+    assert Trainer(tiny_bundle, smoke(5)).prior_set.stereo == {}  # smoke: loss.stereo = 0
+    cfg = smoke(5)
+    cfg = dataclasses.replace(
+        cfg,
+        loss=dataclasses.replace(cfg.loss, stereo=0.05),
+        train=dataclasses.replace(cfg.train, stereo_rays=16),
+    )
+    trainer = Trainer(tiny_bundle, cfg)
+    batch = trainer.batch()
+    assert list(batch.groups) == [Group.RGB, Group.PRIOR_REF, Group.PRIOR_SRC, Group.STEREO]
+    # each stereo ray's prior depth is its z-depth along the unit ray, in normalised units: the ray at
+    # that distance from its origin lands on the GT surface point of its pixel
+    rays = batch.groups[Group.STEREO]
+    view = int(rays.image_ids[0])
+    world = (
+        rays.at(batch[Key.STEREO_DEPTH]).double()
+        @ torch.as_tensor(tiny_bundle.world_from_normalised[:3, :3]).T
+    )
+    world = world + torch.as_tensor(tiny_bundle.world_from_normalised[:3, 3])
+    cam = (world - torch.as_tensor(tiny_bundle.c2w[view][:3, 3])) @ torch.as_tensor(
+        tiny_bundle.c2w[view][:3, :3]
+    )
+    uv = cam[:, :2] / cam[:, 2:] @ torch.as_tensor(tiny_bundle.K[view][:2, :2]).T + torch.as_tensor(
+        tiny_bundle.K[view][:2, 2]
+    )
+    z = torch.as_tensor(tiny_bundle.extra("depth", view))[uv[:, 1].round().long(), uv[:, 0].round().long()]
+    torch.testing.assert_close(cam[:, 2], z.double(), atol=1e-4, rtol=1e-4)
+    assert (batch[Key.STEREO_CERTAINTY] == 0.8).all()
+    # a stereo ray's surface point joins the |SDF| term with its certainty
+    assert (
+        len(surface_points(batch)) == len(surface_weights(batch, cfg.loss)) == 2 * cfg.train.prior_rays + 16
+    )
+    assert "stereo" in trainer.step()
 
 
 def test_priors_marked_off_their_plane_leave_the_training_set_only_with_planes(tiny_bundle):

@@ -48,3 +48,32 @@ def test_masked_normal_loss_counts_only_rows_with_a_normal():
     assert pred.grad is not None and not pred.grad[1].any()  # the unknown row gets no gradient
     none = masked_normal_loss(pred, torch.zeros(3, 3))
     assert none.item() == 0.0 and none.requires_grad
+
+
+def test_stereo_term_is_the_certainty_weighted_relative_depth_and_gated_by_its_weight():
+    from sparis.models.batch import Group, Key, Outputs, RayBatch, RayGroup
+    from sparis.models.losses import LossConfig, total_loss
+
+    def group(n):
+        return RayGroup(
+            torch.zeros(n, 3), torch.tensor([[0.0, 0.0, 1.0]] * n), torch.zeros(n, dtype=torch.long)
+        )
+
+    batch = RayBatch(
+        {Group.RGB: group(2), Group.STEREO: group(2)},
+        {
+            Key.RGB: torch.zeros(2, 3),
+            Key.STEREO_DEPTH: torch.tensor([2.0, 4.0]),
+            Key.STEREO_CERTAINTY: torch.tensor([1.0, 0.5]),
+        },
+    )
+    per_ray = {
+        "rgb": torch.zeros(4, 3),
+        "depth": torch.tensor([0.0, 0.0, 2.2, 3.0]),
+        "normal": torch.zeros(4, 3),
+    }
+    out = Outputs(batch.split(per_ray), grad=torch.ones(4, 3) / 3**0.5)
+    # (1 * 0.2 / 2 + 0.5 * 1 / 4) / 2 = 0.1125, times the weight 0.05
+    terms = total_loss(out, batch, LossConfig(stereo=0.05, eikonal=0.0))
+    assert torch.isclose(terms["stereo"], torch.tensor(0.05 * 0.1125))
+    assert "stereo" not in total_loss(out, batch, LossConfig(eikonal=0.0))  # weight 0: no term
