@@ -42,7 +42,9 @@ class MVSConfig:
     max_reprojection_px: float = 1.0  #: agreement: back within this (working pixels) ...
     max_relative_depth: float = 0.01  #: ... and this relative depth difference
     range_margin: float = 0.25  #: the depth range: the priors' 2-98 % range widened by this fraction
-    plane_stride: int = 4  #: every so many stereo depths join the plane fits (0: none)
+    #: every so many stereo depths join the plane fits (0: none; seed 7 at 4: plane priors 48k -> 60k
+    #: cells, the far wall y=0 90 -> 95 % within 5 cm, but F 0.792 -> 0.783: off)
+    plane_stride: int = 0
 
 
 @dataclass

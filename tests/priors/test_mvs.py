@@ -58,7 +58,7 @@ def test_box_means_count_only_the_pixels_inside():
 
 
 def test_warp_grid_is_the_disparity_of_a_sideways_camera():
-    # the source 0.5 m to the right: a point at depth 2 on the reference axis appears at u = 10 - 100 * 0.5 / 2
+    # the source 0.5 m to the right: a point 2 m down the reference axis lands at u = 10 - 100 * 0.5 / 2
     K = torch.as_tensor(K_of(100.0, 10.0, 10.0))
     uv, z = warp_grid(
         K, torch.as_tensor(at(0)), K, torch.as_tensor(at(0.5)), torch.tensor([2.0, 4.0], dtype=F64), (21, 21)
@@ -102,7 +102,7 @@ def _plane_views(z: float = 2.0, f: float = 100.0, b: float = 0.1, size: tuple[i
     """Three cameras 0, +b, -b along x facing a textured fronto-parallel plane at depth ``z``: each image
     is the plane's texture shifted by its disparity ``f * b / z`` (an integer here)."""
     h, w = size
-    d = int(round(f * b / z))
+    d = round(f * b / z)
     tex = texture(h, w + 4 * d, seed=3)
     images = {0: tex[:, 2 * d : 2 * d + w], 1: tex[:, 3 * d : 3 * d + w], 2: tex[:, d : d + w]}
     K = K_of(f, (w - 1) / 2, (h - 1) / 2)
@@ -169,3 +169,32 @@ def test_stereo_depths_of_three_views_and_their_priors():
     v, u = np.nonzero(maps[0].depth > 0)
     np.testing.assert_array_equal(priors.pixel, np.stack([u, v], -1).astype(np.float32))  # scale 1
     assert StereoPriors.empty().pixel.shape == (0, 2)
+
+
+def test_stereo_depths_join_the_plane_fits_after_a_views_own_priors():
+    from sparis.pipeline.priors import with_stereo
+    from sparis.priors.build import ViewPriors
+    from sparis.priors.planes import PlanePriors
+
+    one = np.ones(2, np.float32)
+    own = ViewPriors(
+        0, 1, True, 0.1, np.zeros((2, 2), np.float32), np.zeros((2, 2), np.float32), one, one, one, one, one
+    )
+    st = StereoPriors(
+        np.arange(10, dtype=np.float32).reshape(5, 2),
+        np.full(5, 3.0, np.float32),
+        np.full(5, 0.7, np.float32),
+    )
+    (got,) = with_stereo([own], {0: st}, 2)
+    # the view's own 2 rows first, then stereo rows 0, 2, 4: pixel, depth and certainty appended
+    np.testing.assert_array_equal(got.pixel[2:], st.pixel[::2])
+    np.testing.assert_array_equal(got.depth, [1, 1, 3, 3, 3])
+    np.testing.assert_array_equal(got.certainty, np.array([1, 1, 0.7, 0.7, 0.7], np.float32))
+    assert all(len(getattr(got, n)) == 5 for n in ("pixel_src", "depth_src", "weight", "angle_deg"))
+    assert with_stereo([own], {}, 2)[0] is own
+    # off-plane indices of the appended rows name no triangulated prior: only those below 2 stay
+    plane = PlanePriors.empty()
+    plane.off_plane, plane.off_region = np.array([0, 3, 1, 4]), np.array([5, 6, 7, 8])
+    kept = plane.off_plane_below(2)
+    np.testing.assert_array_equal(kept.off_plane, [0, 1])
+    np.testing.assert_array_equal(kept.off_region, [5, 7])
