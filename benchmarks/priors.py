@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import statistics
 import tempfile
 import time
@@ -66,10 +67,23 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         {v: (p.pixel, p.depth) for v, p in stored.plane.items()},
         {v: truth[names[v]] for v in stored.plane if names[v] in truth},
     )
+    # stereo priors (dense plane-sweep depths at the working resolution, sparis.priors.mvs)
+    stereo_view, stereo_pooled = sample_accuracy(
+        {v: (p.pixel, p.depth) for v, p in stored.stereo.items()},
+        {v: truth[names[v]] for v in stored.stereo if names[v] in truth},
+    )
     counts = [len(p.depth) for p in views_priors.values()]
+    stereo_counts = [len(p.depth) for p in stored.stereo.values()]
     pose_error = _pose_error(bundle, scene)
     rows = [
-        {"view": v, "name": names[v], "source": p.source, "priors": len(p.depth), **per_view.get(v, {})}
+        {
+            "view": v,
+            "name": names[v],
+            "source": p.source,
+            "priors": len(p.depth),
+            **per_view.get(v, {}),
+            "stereo": stereo_view.get(v, {}),
+        }
         for v, p in sorted(views_priors.items())
     ]
     return {
@@ -80,6 +94,16 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "accuracy": pooled,
         "plane_accuracy": plane_pooled,
         "plane_views": len(stored.plane),
+        "stereo_accuracy": stereo_pooled,
+        "min_stereo_pixels": min(stereo_counts) if stereo_counts else 0,
+        "median_stereo_pixels": float(statistics.median(stereo_counts)) if stereo_counts else 0.0,
+        "stereo_density": _stereo_density(bundle, stereo_counts, priors.stereo),
+        "stereo_targets_met": bool(
+            stereo_pooled["count"]
+            and stereo_pooled["median_m"] < CAPTURED_TARGETS["median_m"]
+            and stereo_pooled["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
+            and min(stereo_counts) >= CAPTURED_TARGETS["min_prior_pixels"]
+        ),
         "poses": {**bundle.pose_info(), **pose_error},
         "targets_met": bool(
             pooled["count"]
@@ -89,6 +113,15 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         ),
         "views": rows,
     }
+
+
+def _stereo_density(bundle, counts: list[int], config) -> float | None:
+    """The fraction of the working-resolution pixels (sparis.priors.mvs) with a stereo depth."""
+    if config is None or not counts:
+        return None
+    width, height = bundle.image_size
+    scale = max(1, math.ceil(width / config.max_width))
+    return round(sum(counts) / (len(counts) * (width // scale) * (height // scale)), 4)
 
 
 def _pose_error(bundle, scene) -> dict:

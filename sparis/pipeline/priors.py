@@ -1,5 +1,6 @@
 """Stages ``matches`` and ``priors``: match view pairs, then build the per-view priors of every kind
-(triangulated depths, estimated normals, plane depths); ``sparis.priors.codec`` stores them."""
+(triangulated depths, stereo depths, estimated normals, plane depths); ``sparis.priors.codec`` stores
+them."""
 
 from __future__ import annotations
 
@@ -79,7 +80,8 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     """Stage ``priors``: source views, triangulated depth priors and statistics (vs GT depth if present);
     normal priors from ``normal_model`` (ONNX) for the selected views when given; plane priors where
     ``config.planes`` asks for them, on the input's or the estimated normal maps, else on normal maps
-    fitted to colour regions and priors (``config.geometry_normals``, normal source "geometry")."""
+    fitted to colour regions and priors (``config.geometry_normals``, normal source "geometry");
+    plane-sweep stereo depths where ``config.stereo`` asks for them (``sparis.priors.mvs``)."""
     views = bundle.sampling().selected.tolist()
     start = time.perf_counter()
     K, c2w = bundle.K, bundle.c2w

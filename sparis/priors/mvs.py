@@ -23,6 +23,8 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from sparis.geometry.camera import backproject, project
+
 
 @dataclass(frozen=True)
 class MVSConfig:
@@ -268,40 +270,30 @@ def consistent_count(
     count = np.zeros((h, w), np.int32)
     v, u = np.mgrid[0:h, 0:w]
     has = dm.depth > 0
-    pix = np.stack([u[has], v[has]], -1).astype(np.float64)
-    z = dm.depth[has].astype(np.float64)
-    X = _lift(pix, z, K[view], c2w[view])
+    pix = torch.as_tensor(np.stack([u[has], v[has]], -1), dtype=torch.float64)
+    z = torch.as_tensor(dm.depth[has], dtype=torch.float64)
+    Kr, Tr = torch.as_tensor(K[view]), torch.as_tensor(c2w[view])
+    X = backproject(Kr, Tr, pix, z)
     for s in dm.sources:
         other = maps.get(s)
         if other is None:
             continue
-        ps, zs = _project(X, K[s], c2w[s])
+        Ks, Ts = torch.as_tensor(K[s]), torch.as_tensor(c2w[s])
+        ps, zs = project(Ks, Ts, X)
+        cell = torch.nan_to_num(ps, nan=-1.0).round()  # behind the source: NaN pixels, outside
         hs, ws = other.depth.shape
-        col, row = np.rint(ps[:, 0]).astype(np.int64), np.rint(ps[:, 1]).astype(np.int64)
-        inside = (zs > 0) & (col >= 0) & (col < ws) & (row >= 0) & (row < hs)
-        zo = np.zeros(len(z))
-        zo[inside] = other.depth[row[inside], col[inside]]
+        inside = (zs > 0) & (cell >= 0).all(-1) & (cell[:, 0] < ws) & (cell[:, 1] < hs)
+        zo = torch.zeros_like(z)
+        rows, cols = cell[inside, 1].long().numpy(), cell[inside, 0].long().numpy()
+        zo[inside] = torch.as_tensor(other.depth[rows, cols], dtype=torch.float64)
         good = zo > 0
-        Xs = _lift(np.stack([col, row], -1).astype(np.float64)[good], zo[good], K[s], c2w[s])
-        back, zb = _project(Xs, K[view], c2w[view])
-        agree = np.zeros(len(z), bool)
-        agree[good] = (np.linalg.norm(back - pix[good], axis=-1) <= config.max_reprojection_px) & (
-            np.abs(zb - z[good]) <= config.max_relative_depth * z[good]
+        back, zb = project(Kr, Tr, backproject(Ks, Ts, cell[good], zo[good]))
+        agree = torch.zeros_like(good)
+        agree[good] = ((back - pix[good]).norm(dim=-1) <= config.max_reprojection_px) & (
+            (zb - z[good]).abs() <= config.max_relative_depth * z[good]
         )
-        count[has] += agree
+        count[has] += agree.numpy()
     return count
-
-
-def _lift(pix: np.ndarray, z: np.ndarray, K: np.ndarray, c2w: np.ndarray) -> np.ndarray:
-    x = np.concatenate([pix, np.ones((len(pix), 1))], -1) @ np.linalg.inv(K).T * z[:, None]
-    return x @ c2w[:3, :3].T + c2w[:3, 3]
-
-
-def _project(X: np.ndarray, K: np.ndarray, c2w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    cam = (X - c2w[:3, 3]) @ c2w[:3, :3]
-    z = cam[:, 2]
-    p = cam @ K.T
-    return p[:, :2] / np.where(np.abs(z) > 1e-12, z, 1e-12)[:, None], z
 
 
 def stereo_depths(
@@ -362,9 +354,11 @@ def stereo_depths(
 
 
 def _seen_fraction(points: np.ndarray, K: np.ndarray, c2w: np.ndarray, hw: tuple[int, int]) -> float:
+    """The fraction of ``points (N, 3)`` (world) in front of a camera and inside its ``(h, w)`` image."""
     if not len(points):
         return 0.0
-    p, z = _project(points, K, c2w)
+    p, z = project(torch.as_tensor(K), torch.as_tensor(c2w), torch.as_tensor(points, dtype=torch.float64))
     h, w = hw
-    inside = (z > 0) & (p[:, 0] >= 0) & (p[:, 0] <= w - 1) & (p[:, 1] >= 0) & (p[:, 1] <= h - 1)
-    return float(inside.mean())
+    p = torch.nan_to_num(p, nan=-1.0)
+    inside = (z > 0) & (p >= 0).all(-1) & (p[:, 0] <= w - 1) & (p[:, 1] <= h - 1)
+    return float(inside.double().mean())

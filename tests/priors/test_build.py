@@ -42,6 +42,19 @@ def test_every_view_gets_a_source_and_accurate_priors(room_bundle, priors_summar
         assert (min(row["view"], row["source"]), max(row["view"], row["source"])) in pairs
 
 
+def test_stereo_depths_are_dense_and_accurate_on_the_exact_room(room_bundle, priors_summary):
+    # the sweep at 320 x 240 (no downscale) against the room's exact depth (sparis.priors.mvs)
+    stereo = priors_summary["stereo"]
+    assert stereo["min_view_pixels"] >= 500
+    assert stereo["pixels"] >= 0.15 * 20 * 320 * 240
+    assert stereo["gt"]["median_rel"] < 0.01 and stereo["gt"]["within_5pct"] > 0.95
+    stored = read_priors(room_bundle).stereo
+    assert set(stored) == set(range(20))
+    assert all(
+        ((s.certainty >= 0.5) & (s.certainty <= 1)).all() and (s.depth > 0).all() for s in stored.values()
+    )
+
+
 def test_stored_priors_are_consistent(room_bundle, priors_summary):
     K, c2w = torch.from_numpy(room_bundle.K), torch.from_numpy(room_bundle.c2w)
     for p in read_priors(room_bundle).triangulated.values():
