@@ -71,10 +71,10 @@ def test_points_and_cameras(bundle, tmp_path):
     assert main(["export", str(bundle.url), "--to", "pointcloud", "--dest", str(tmp_path / "p")]) == 0
     cloud = trimesh.load(tmp_path / "p" / "priors.ply")
     priors = read_priors(bundle)
-    total = sum(len(p.depth) for p in priors.triangulated.values()) + sum(
-        len(p.depth) for p in priors.plane.values()
-    )
+    kinds = (priors.triangulated, priors.plane, priors.stereo)
+    total = sum(len(p.depth) for kind in kinds for p in kind.values())
     assert len(cloud.vertices) == total > 0
+    assert sum(len(p.depth) for p in priors.stereo.values()) > 0  # the stereo depths are exported too
     assert main(["export", str(bundle.url), "--to", "cameras", "--dest", str(tmp_path / "c")]) == 0
     doc = json.loads((tmp_path / "c" / "cameras.json").read_text())
     assert "OpenCV" in doc["convention"] and len(doc["frames"]) == 3
