@@ -26,6 +26,7 @@ ABLATION_NAMES = (
     "no_epipolar_weight",
     "no_plane_priors",
     "no_surface_sdf",
+    "no_stereo",
 )
 SAMPLING_NAMES = ("all", "uniform", "coverage")
 MATCHER_NAMES = ("xfeat", "sift", "onnx")
