@@ -8,6 +8,7 @@ JSON document.
     python -m benchmarks.reconstruct --exact      # those toy rooms with exact normals and poses (no headline)
     python -m benchmarks.reconstruct --quick      # one scene: realistic seed 7, 20 views
     python -m benchmarks.reconstruct --tiny       # the tiny scene, smoke profile (CI sanity check)
+    python -m benchmarks.reconstruct --seed 8 --views 20 --only realistic   # one headline row
     python -m benchmarks.reconstruct --ablation   # the paper's Table 3 rows on realistic seed 7
     python -m benchmarks.reconstruct --scaling    # cost against views (cabinet 10/20/40) and resolution
 
@@ -225,6 +226,8 @@ def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[
         scenes = [s for s in scenes if s[0] == args.only]
     if args.views:
         scenes = [s for s in scenes if s[2] == args.views]
+    if args.seed is not None:
+        scenes = [s for s in scenes if s[1] == args.seed]
     return [job(kind, seed, views) for kind, seed, views in scenes]
 
 
@@ -245,6 +248,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-baseline", action="store_true", help="skip the TSDF and COLMAP baselines")
     p.add_argument("--only", default=None, help="headline: only the scenes of this kind (realistic, cabinet)")
     p.add_argument("--views", type=int, default=None, help="headline: only the scenes with this many views")
+    p.add_argument("--seed", type=int, default=None, help="headline: only the scenes of this toy seed")
     p.add_argument("--keep", default=None, help="save every row's meshes, views and output under this folder")
     p.add_argument(
         "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"
