@@ -44,6 +44,9 @@ class MVSConfig:
     max_reprojection_px: float = 1.0  #: agreement: back within this (working pixels) ...
     max_relative_depth: float = 0.01  #: ... and this relative depth difference
     range_margin: float = 0.25  #: the depth range: the priors' 2-98 % range widened by this fraction
+    #: a view with fewer prior points aims its sources at its frustum at the scene's median prior
+    #: depth and sweeps the whole scene's depth range
+    min_points: int = 32
     #: every so many stereo depths join the plane fits (0: none; seed 7 at 4: plane priors 48k -> 60k
     #: cells, the far wall y=0 90 -> 95 % within 5 cm, but F 0.792 -> 0.783: off)
     plane_stride: int = 0
@@ -114,6 +117,16 @@ def choose_sources(
         if len(out) == config.sources:
             break
     return out
+
+
+def frustum_points(K: np.ndarray, c2w: np.ndarray, hw: tuple[int, int], depth: float, grid: int = 8):
+    """``(grid * grid, 3)`` world points: a grid of cell-centre pixels of an ``(h, w)`` image of camera
+    ``K (3, 3)``, ``c2w (4, 4)`` at z-depth ``depth`` (what a view without priors is taken to see)."""
+    h, w = hw
+    us, vs = (np.arange(grid) + 0.5) * w / grid - 0.5, (np.arange(grid) + 0.5) * h / grid - 0.5
+    pix = torch.as_tensor(np.stack(np.meshgrid(us, vs), -1).reshape(-1, 2))
+    z = torch.full((len(pix),), float(depth), dtype=torch.float64)
+    return backproject(torch.as_tensor(K, dtype=torch.float64), torch.as_tensor(c2w), pix, z).numpy()
 
 
 def _box(x: torch.Tensor, window: int) -> torch.Tensor:
@@ -323,9 +336,12 @@ def stereo_depths(
     cams = {v: c2w[v].astype(np.float64) for v in views}
     all_depth = np.concatenate([prior_points[v][1] for v in views if v in prior_points] or [np.zeros(0)])
     fallback = depth_range(all_depth, config.range_margin, (0.3, 10.0))
+    nominal = float(np.median(all_depth)) if len(all_depth) else math.sqrt(fallback[0] * fallback[1])
     maps = {}
     for i, v in enumerate(views):
         points, z = prior_points.get(v, (np.zeros((0, 3)), np.zeros(0)))
+        if len(points) < config.min_points:  # a plain wall: aim at the frustum, sweep the scene's range
+            points, z = frustum_points(Kw[v], cams[v], grey[v].shape, nominal), np.zeros(0)
         visible = np.array(
             [_seen_fraction(points, Kw[s], cams[s], grey[s].shape) if s != v else 0.0 for s in views]
         )

@@ -14,6 +14,7 @@ from sparis.priors.mvs import (
     consistent_count,
     depth_range,
     downscale,
+    frustum_points,
     full_pixels,
     inverse_depths,
     plane_sweep,
@@ -169,6 +170,27 @@ def test_stereo_depths_of_three_views_and_their_priors():
     v, u = np.nonzero(maps[0].depth > 0)
     np.testing.assert_array_equal(priors.pixel, np.stack([u, v], -1).astype(np.float32))  # scale 1
     assert StereoPriors.empty().pixel.shape == (0, 2)
+
+
+def test_frustum_points_are_cell_centres_lifted_to_the_depth():
+    # a 40 x 20 image in 2 x 2 cells: centres (9.5, 4.5), (29.5, 4.5), (9.5, 14.5), (29.5, 14.5);
+    # f = 10, principal point (19.5, 9.5), camera at x = 1: at z = 2 the first is x = 1 + 2 * -10 / 10
+    pts = frustum_points(K_of(10.0, 19.5, 9.5), at(1.0), (20, 40), 2.0, grid=2)
+    np.testing.assert_allclose(pts, [[-1.0, -1.0, 2.0], [3.0, -1.0, 2.0], [-1.0, 1.0, 2.0], [3.0, 1.0, 2.0]])
+
+
+def test_a_view_without_priors_still_gets_sources_and_depths():
+    # a plain wall gives a view few or no matches: its sources are chosen by its frustum at the scene's
+    # median prior depth, and it sweeps the scene's range (the bug: no points, no sources, no depths)
+    images, K, c2w = _plane_views()
+    rgb = {v: np.repeat(im[..., None], 3, -1).astype(np.float32) for v, im in images.items()}
+    Ks, poses = np.stack([K] * 3), np.stack([c2w[v] for v in range(3)])
+    pts = np.array([[x, y, 2.0] for x in np.linspace(-0.3, 0.3, 6) for y in np.linspace(-0.2, 0.2, 6)])
+    seen = {1: (pts, pts[:, 2]), 2: (pts, pts[:, 2])}
+    maps = stereo_depths(rgb, Ks, poses, seen, MVSConfig(depths=48, window=5, min_angle_deg=1.0))
+    assert sorted(maps[0].sources) == [1, 2]
+    kept = maps[0].depth > 0
+    assert kept.mean() > 0.5 and np.median(np.abs(maps[0].depth[kept] - 2.0)) < 0.01
 
 
 def test_stereo_depths_join_the_plane_fits_after_a_views_own_priors():
