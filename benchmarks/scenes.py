@@ -20,12 +20,28 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes
+from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes, evaluation_points
+from sparis.metrics.mesh import split_metrics
 
 CABINET = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "tum-fr3-cabinet"
 #: The cabinet GT's fusion range: beyond 4 m it holds nothing trustworthy, so nothing beyond counts.
 CABINET_FAR = 4.0
 KEYS = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1")
+#: The parts of a toy room (z up, the room the GT mesh's box) a row's metrics are split into.
+ROOM_PARTS = ("floor", "ceiling", "walls", "objects")
+
+
+def room_parts(points: np.ndarray, box: np.ndarray, tolerance: float = 0.03) -> np.ndarray:
+    """``(N,)`` index into :data:`ROOM_PARTS` of each ``(N, 3)`` point of a toy room whose walls,
+    floor and ceiling are the faces of ``box (2, 3)``: within ``tolerance`` of the floor, the ceiling,
+    a wall (pictures hang within it), else an object (furniture)."""
+    lo, hi = box
+    near_lo, near_hi = np.abs(points - lo) < tolerance, np.abs(points - hi) < tolerance
+    part = np.full(len(points), 3)
+    part[near_lo[:, :2].any(1) | near_hi[:, :2].any(1)] = 2
+    part[near_hi[:, 2]] = 1
+    part[near_lo[:, 2]] = 0
+    return part
 
 
 @dataclass
@@ -44,6 +60,7 @@ class Scene:
     far: float
     range_source: str
     views: int | None = None  #: views the job keeps (coverage sampling); None: all
+    room: bool = False  #: a toy room: the metrics are split by :data:`ROOM_PARTS` too
 
     def cameras(self, selected_names: list[str]) -> Cameras:
         where = {n: i for i, n in enumerate(self.names)}
@@ -54,10 +71,17 @@ class Scene:
         """The F-score family of ``mesh`` (world frame, metres) seen by the selected views' true cameras."""
         gt = trimesh.load(self.gt_mesh, force="mesh", process=False)
         config = EvalConfig(far=self.far, range_source=self.range_source)
-        values = evaluate_meshes(mesh, gt, self.cameras(selected_names), config)
+        cameras = self.cameras(selected_names)
+        points = evaluation_points(mesh, gt, cameras, config)
+        values = evaluate_meshes(mesh, gt, cameras, config, points)
         # an empty mesh has infinite distances: null in the JSON, not the non-standard Infinity
         finite = {k: round(float(values[k]), 4) if np.isfinite(values[k]) else None for k in KEYS}
-        return {**finite, "range_m": values["range_m"]}
+        out = {**finite, "range_m": values["range_m"]}
+        if self.room:
+            pred, truth = points[0].points, points[1].points
+            labels = room_parts(truth, gt.bounds)
+            out["by_part"] = split_metrics(pred, truth, labels, ROOM_PARTS, config.threshold)
+        return out
 
 
 def toy_scene(
@@ -102,6 +126,7 @@ def toy_scene(
         height,
         round(far, 3),
         "the exact depth's range (99.9th percentile)",
+        room=True,
     )
 
 

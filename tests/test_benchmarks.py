@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
+
 from benchmarks.reconstruct import main
+from benchmarks.scenes import ROOM_PARTS, room_parts
 from sparis.pipeline.stages import NAMES
 
 
@@ -20,3 +23,12 @@ def test_reconstruct_benchmark_tiny_mode(capsys):
     # COLMAP runs (or says why not); 32 x 32 images give SIFT too little to triangulate, so F is 0
     assert "fscore" in row["baseline_colmap"] or "bench" in row["baseline_colmap"]["error"]
     assert row["range_m"][1] > 2.0 and row["kind"] == "tiny" and doc["by_kind"]["tiny"]
+    # the tiny room is a toy room: its metrics are split by part too (its ball and box are objects)
+    assert {"walls", "objects"} <= set(row["by_part"]) <= set(ROOM_PARTS)
+
+
+def test_room_parts_by_the_room_box():
+    box = np.array([[0.0, 0, 0], [4.0, 3, 2.5]])
+    points = np.array([[2, 1, 0.01], [2, 1, 2.49], [0.02, 1, 1], [2, 2.99, 1], [2, 1, 1], [0, 0, 0]])
+    # floor, ceiling, wall x = 0, wall y = 3, an object in the middle; a corner counts as the floor
+    assert room_parts(points, box).tolist() == [0, 1, 2, 2, 3, 0]

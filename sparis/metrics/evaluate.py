@@ -127,10 +127,10 @@ def first_hit_points(mesh: trimesh.Trimesh, cameras: Cameras, config: EvalConfig
     return SurfacePoints(pts[keep], nrm[keep])
 
 
-def evaluate_meshes(
+def evaluation_points(
     pred: trimesh.Trimesh, gt: trimesh.Trimesh, cameras: Cameras | None, config: EvalConfig = EvalConfig()
-) -> dict:
-    """Metrics of ``pred`` against ``gt`` (both in the input world frame, metres).
+) -> tuple[SurfacePoints, SurfacePoints]:
+    """The predicted and GT surface points the protocol counts (both in the input world frame, metres).
 
     Without cameras only the ``none`` protocol applies.
     """
@@ -138,7 +138,6 @@ def evaluate_meshes(
         raise ValueError(f"unknown protocol {config.protocol!r}; use one of {PROTOCOLS}")
     if cameras is None and config.protocol != "none":
         raise ValueError(f"protocol {config.protocol!r} needs the cameras")
-    extra: dict = {}
     if config.protocol == "neuris":
         assert cameras is not None
         pred_points, gt_points = neuris_points(pred, gt, cameras, config)
@@ -156,6 +155,20 @@ def evaluate_meshes(
         )
     else:
         gt_points, pred_points = _points(gt, config), _points(pred, config)
+    return pred_points, gt_points
+
+
+def evaluate_meshes(
+    pred: trimesh.Trimesh,
+    gt: trimesh.Trimesh,
+    cameras: Cameras | None,
+    config: EvalConfig = EvalConfig(),
+    points: tuple[SurfacePoints, SurfacePoints] | None = None,
+) -> dict:
+    """Metrics of ``pred`` against ``gt`` (both in the input world frame, metres); ``points``: the
+    :func:`evaluation_points` of the pair when the caller has them already."""
+    pred_points, gt_points = points or evaluation_points(pred, gt, cameras, config)
+    extra: dict = {}
     if config.protocol in ("neuris", "firsthit"):
         extra = {"range_m": list(config.depth_range), "range_source": config.range_source}
     metrics = point_metrics(pred_points, gt_points, config.threshold)

@@ -102,6 +102,31 @@ def point_metrics(pred: SurfacePoints, gt: SurfacePoints, threshold: float = 0.0
     }
 
 
+def split_metrics(
+    pred: np.ndarray, gt: np.ndarray, labels: np.ndarray, names: tuple[str, ...], threshold: float = 0.05
+) -> dict[str, dict[str, float | int]]:
+    """Precision and recall per part of the GT: ``labels (M,)`` names each of the ``gt (M, 3)`` points'
+    part (an index into ``names``); a predicted point ``(N, 3)`` belongs to the part of its nearest GT
+    point. So a blob counts against the part it floats nearest, and a part's recall is its own."""
+    out: dict[str, dict[str, float | int]] = {}
+    if len(gt) == 0:
+        return out
+    d_pred, i_pred = nearest(pred, gt)
+    d_gt, _ = nearest(gt, pred)
+    pred_labels = labels[i_pred] if len(pred) else np.zeros(0, labels.dtype)
+    for k, name in enumerate(names):
+        mine, theirs = pred_labels == k, labels == k
+        if not theirs.any():
+            continue
+        out[name] = {
+            "precision": round(float((d_pred[mine] < threshold).mean()), 4) if mine.any() else 0.0,
+            "recall": round(float((d_gt[theirs] < threshold).mean()), 4),
+            "pred_points": int(mine.sum()),
+            "gt_points": int(theirs.sum()),
+        }
+    return out
+
+
 #: thresholds of the precision/recall curve, metres (0.5 cm steps to 20 cm)
 CURVE_M = tuple(round(0.005 * i, 3) for i in range(1, 41))
 

@@ -11,6 +11,7 @@ from sparis.metrics.mesh import (
     nearest,
     nearest_brute_force,
     point_metrics,
+    split_metrics,
     surface_points,
     voxel_downsample,
 )
@@ -170,3 +171,15 @@ def test_cli_evaluate(tmp_path, capsys, tiny_dataset):
     assert out["fscore"] == 1.0 and out["protocol"] == "neuris"
     assert main(["evaluate", str(gt), str(tmp_path / "missing.ply")]) == 2
     assert "missing.ply" in capsys.readouterr().err
+
+
+def test_split_metrics_give_each_part_its_own_recall_and_its_nearest_predictions():
+    # GT: two points of part 0 at x = 0, 1 and one of part 1 at x = 10; prediction: one point 1 cm
+    # from x = 0, one 20 cm from x = 1 (part 0, imprecise) and one at x = 7 (nearest part 1, imprecise)
+    gt = np.array([[0.0, 0, 0], [1.0, 0, 0], [10.0, 0, 0]])
+    pred = np.array([[0.01, 0, 0], [1.2, 0, 0], [7.0, 0, 0]])
+    out = split_metrics(pred, gt, np.array([0, 0, 1]), ("wall", "object", "floor"), threshold=0.05)
+    assert out["wall"] == {"precision": 0.5, "recall": 0.5, "pred_points": 2, "gt_points": 2}
+    assert out["object"] == {"precision": 0.0, "recall": 0.0, "pred_points": 1, "gt_points": 1}
+    assert "floor" not in out  # no GT points: no entry
+    assert split_metrics(pred[:0], gt, np.array([0, 0, 1]), ("wall", "object"))["wall"]["precision"] == 0.0
