@@ -60,6 +60,10 @@ class ScenePlaneConfig:
     region_min_priors: int = 6  #: ... when at least this many of the priors in and around it are on it
     region_min_share: float = 0.6  #: ... and this share of them
     region_min_cells: int = 40  #: ... in regions of at least this many cells
+    #: a plane paints only inside the box its inlier priors span along the main directions (their
+    #: 1-99 % range) grown by this (metres; None: anywhere): else the floor's plane, carried up into a
+    #: plain wall's cells, lands behind the wall (realistic seed 8: all 609 such priors 7-47 cm deep)
+    extent_margin_m: float | None = 0.05
 
 
 def local_normals(points: np.ndarray, pixel: np.ndarray, k: int) -> np.ndarray:
@@ -162,6 +166,41 @@ def find_scene_planes(
             out.append(np.concatenate([n, [d, inlier.sum()]]))
             free &= ~inlier
     return np.asarray(out).reshape(-1, 5)
+
+
+def plane_extents(
+    points: np.ndarray,
+    depth: np.ndarray,
+    normals: np.ndarray,
+    planes: np.ndarray,
+    directions: np.ndarray,
+    config: ScenePlaneConfig,
+) -> np.ndarray:
+    """``(P, 2, D)`` the range each plane's inlier priors span along each main direction: their 1st and
+    99th percentile, grown by ``extent_margin_m``. Args as :func:`find_scene_planes`, ``planes (P, 5)``
+    its result."""
+    coords = points @ directions.T  # (N, D)
+    out = np.zeros((len(planes), 2, len(directions)))
+    margin = config.extent_margin_m or 0.0
+    aligned = np.abs(normals @ planes[:, :3].T) > np.cos(np.deg2rad(config.max_local_deg))
+    on = (np.abs(points @ planes[:, :3].T - planes[:, 3]) < config.inlier_rel * depth[:, None]) & aligned
+    for p in range(len(planes)):
+        mine = coords[on[:, p]] if on[:, p].any() else coords
+        out[p] = np.percentile(mine, [1, 99], axis=0) + np.array([[-margin], [margin]])
+    return out
+
+
+def within_extents(
+    pl: PlanePriors, K: np.ndarray, c2w: np.ndarray, extents: np.ndarray, directions: np.ndarray, cells: int
+) -> np.ndarray:
+    """``(Q,)`` which of a view's painted scene-plane priors lie inside their plane's extent
+    (:func:`plane_extents`); ``cells``: the view's grid cells, which the region labels encode."""
+    world = (_camera_rays(K, pl.pixel) * pl.depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
+    label = pl.region - SCENE_LABEL
+    plane = np.where(label < cells, label, label // cells - 1)  # paint_scene_planes / paint_regions
+    coords = world @ directions.T
+    box = extents[plane]  # (Q, 2, D)
+    return ((coords >= box[:, 0]) & (coords <= box[:, 1])).all(1)
 
 
 def _on_planes(
@@ -350,6 +389,7 @@ def add_scene_planes(
     depth = np.concatenate([p.depth for p in with_priors])
     certainty = np.concatenate([p.certainty for p in with_priors])
     found = find_scene_planes(world_all, depth, normals_all, directions, config)
+    extents = plane_extents(world_all, depth, normals_all, found, directions, config)
     s = plane_config.stride
     h, w = shape[0] // s, shape[1] // s
     painted = {}
@@ -369,6 +409,8 @@ def add_scene_planes(
             cells[(new.pixel[:, 1] // s).astype(int), (new.pixel[:, 0] // s).astype(int)] = True
             labels = colour_regions(images[p.view], s, config.region_colour, config.region_min_cells)
             new = merge_planes(new, paint_regions(*args, labels, s, config, taken | cells))
+        if config.extent_margin_m is not None and len(new.depth):
+            new = new.subset(within_extents(new, K[p.view], c2w[p.view], extents, directions, h * w))
         if len(new.depth):
             painted[p.view] = new
     seen = seen_depth(priors, planes, len(K), shape, s)

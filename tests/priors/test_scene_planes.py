@@ -7,7 +7,7 @@ plane y = 1, normal (0, 1, 0); a pixel row v below the centre sees it at z = fy 
 import numpy as np
 
 from sparis.priors.build import ViewPriors
-from sparis.priors.planes import PlaneConfig
+from sparis.priors.planes import PlaneConfig, PlanePriors
 from sparis.priors.scene_planes import (
     SCENE_LABEL,
     ScenePlaneConfig,
@@ -17,7 +17,9 @@ from sparis.priors.scene_planes import (
     local_normals,
     paint_regions,
     paint_scene_planes,
+    plane_extents,
     visible_points,
+    within_extents,
 )
 
 H, W = 64, 96
@@ -162,3 +164,23 @@ def test_a_plain_region_takes_the_plane_of_the_priors_on_and_around_it():
         )
         == 0
     )
+
+
+def test_a_plane_paints_only_inside_the_extent_of_its_priors():
+    # floor priors (y = 1) at z = 3 with x evenly 0-2 m: their 1-99 % range 0.02-1.98 grown by 5 cm
+    x = np.linspace(0.0, 2.0, 101)
+    points = np.c_[x, np.ones_like(x), np.full_like(x, 3.0)]
+    normals = np.tile([0, 1.0, 0], (len(x), 1))
+    cfg = ScenePlaneConfig(extent_margin_m=0.05)
+    box = plane_extents(
+        points, np.full(len(x), 3.0), normals, np.array([[0, 1.0, 0, 1.0, 101]]), np.eye(3), cfg
+    )
+    np.testing.assert_allclose(box[0], [[-0.03, 0.95, 2.95], [2.03, 1.05, 3.05]], atol=1e-9)
+    # painted at x = 1 (a cell of the plane), 2.2 (past the priors: a floor carried behind a wall) and
+    # 1.5 (a whole region's paint, labelled SCENE_LABEL + (p + 1) * cells + region)
+    wx = np.array([1.0, 2.2, 1.5])
+    pixel = np.c_[K[0, 0] * wx / 3 + K[0, 2], np.full(3, K[1, 1] / 3 + K[1, 2])]
+    cells = 96
+    region = SCENE_LABEL + np.array([0, 0, cells + 5])
+    pl = PlanePriors(pixel.astype(np.float32), np.full(3, 3.0, np.float32), np.ones(3, np.float32), region, 2)
+    assert within_extents(pl, K, np.eye(4), box, np.eye(3), cells).tolist() == [True, False, True]
