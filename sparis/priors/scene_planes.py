@@ -13,7 +13,7 @@ for the planes, each view's camera frame (OpenCV axes) for its cells, metres.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -29,6 +29,7 @@ from sparis.priors.planes import (
     plane_regions,
     seen_depth,
 )
+from sparis.priors.walls import WallConfig, floor_cells, floor_plane, paint_walls
 
 #: region labels of scene planes start here (a view's own region labels are grid-cell indices, below)
 SCENE_LABEL = 1 << 40
@@ -64,6 +65,9 @@ class ScenePlaneConfig:
     #: 1-99 % range) grown by this (metres; None: anywhere): else the floor's plane, carried up into a
     #: plain wall's cells, lands behind the wall (realistic seed 8: all 609 such priors 7-47 cm deep)
     extent_margin_m: float | None = 0.05
+    #: plain colour regions raised as walls from their floor line (sparis.priors.walls; None: off;
+    #: needs region_colour)
+    walls: WallConfig | None = field(default_factory=WallConfig)
 
 
 def local_normals(points: np.ndarray, pixel: np.ndarray, k: int) -> np.ndarray:
@@ -201,6 +205,13 @@ def within_extents(
     coords = world @ directions.T
     box = extents[plane]  # (Q, 2, D)
     return ((coords >= box[:, 0]) & (coords <= box[:, 1])).all(1)
+
+
+def _cells(pl: PlanePriors, h: int, w: int, stride: int) -> np.ndarray:
+    """``(h, w)`` bool: the grid cells holding one of ``pl``'s priors."""
+    out = np.zeros((h, w), bool)
+    out[(pl.pixel[:, 1] // stride).astype(int), (pl.pixel[:, 0] // stride).astype(int)] = True
+    return out
 
 
 def _on_planes(
@@ -390,6 +401,7 @@ def add_scene_planes(
     certainty = np.concatenate([p.certainty for p in with_priors])
     found = find_scene_planes(world_all, depth, normals_all, directions, config)
     extents = plane_extents(world_all, depth, normals_all, found, directions, config)
+    floor = floor_plane(found, c2w[[p.view for p in with_priors]], config.walls) if config.walls else None
     s = plane_config.stride
     h, w = shape[0] // s, shape[1] // s
     painted = {}
@@ -404,13 +416,20 @@ def add_scene_planes(
         )
         args = (px, z, normals_all[idx], certainty[idx], K[p.view], c2w[p.view], found)
         new = paint_scene_planes(*args, shape, s, config, taken)
+        labels = None
         if config.region_colour is not None and images is not None:
-            cells = np.zeros((h, w), bool)
-            cells[(new.pixel[:, 1] // s).astype(int), (new.pixel[:, 0] // s).astype(int)] = True
             labels = colour_regions(images[p.view], s, config.region_colour, config.region_min_cells)
-            new = merge_planes(new, paint_regions(*args, labels, s, config, taken | cells))
+            new = merge_planes(new, paint_regions(*args, labels, s, config, taken | _cells(new, h, w, s)))
         if config.extent_margin_m is not None and len(new.depth):
             new = new.subset(within_extents(new, K[p.view], c2w[p.view], extents, directions, h * w))
+        if config.walls is not None and floor is not None and labels is not None:
+            mine = merge_planes(planes.get(p.view), new)
+            on_floor = floor_cells(mine, K[p.view], c2w[p.view], floor, shape, s, config.walls)
+            taken_now = taken | _cells(new, h, w, s)
+            walls = paint_walls(
+                labels, on_floor, taken_now, K[p.view], c2w[p.view], floor, directions, s, config.walls
+            )
+            new = merge_planes(new, walls)
         if len(new.depth):
             painted[p.view] = new
     seen = seen_depth(priors, planes, len(K), shape, s)

@@ -1,0 +1,151 @@
+"""Walls from their floor line (beyond the paper): a plain painted wall gives stereo and the matcher
+nothing, and no prior lies on it, yet where it meets the floor the floor's plane says where it stands.
+
+Per view, a colour region with no plane priors of its own whose bottom edge rests on floor cells (cells
+whose plane priors lie on the floor plane) is taken to be a vertical wall: the rays through that edge
+meet the floor plane at its contact points, the wall's normal is the horizontal main direction along
+which those points agree best, its offset their median; every cell of the region gets the depth where
+its ray meets that wall. The floor is the scene plane (:mod:`sparis.priors.scene_planes`) facing up
+(the cameras' mean up axis) below every camera. A wrong wall is caught by the free-space check that
+follows (:func:`~sparis.priors.planes.drop_free_space_regions`). World frame for the planes, the view's
+camera frame (OpenCV axes) for its cells, metres.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sparis.priors.planes import PlanePriors, _camera_rays, cell_centres
+
+#: region labels of walls painted from their floor line start here (above the scene planes' labels)
+WALL_LABEL = 1 << 41
+
+
+@dataclass(frozen=True)
+class WallConfig:
+    """How walls are raised from their floor line."""
+
+    min_contacts: int = 4  #: a region needs this many bottom-edge cells on the floor
+    max_spread_m: float = 0.03  #: ... whose contact points agree along the wall's normal this well (MAD)
+    max_up_cos: float = 0.1  #: a main direction is horizontal when its |cos| with up is below this
+    max_floor_deg: float = 25.0  #: the floor's normal lies within this angle of the cameras' up
+    min_height_m: float = 0.2  #: ... and every camera stands at least this high above it
+    on_floor_rel: float = 0.02  #: a plane prior lies on the floor within this fraction of its depth
+    max_taken: float = 0.5  #: regions with more of their cells holding plane priors are left alone
+    min_cos: float = 0.2  #: no depth where the cell's ray grazes the wall
+    certainty: float = 0.25  #: the painted cells' certainty
+
+
+def floor_plane(planes: np.ndarray, c2w: np.ndarray, config: WallConfig) -> np.ndarray | None:
+    """The floor among the scene ``planes`` ``(P, 5)`` (``n . X = d``, inliers): the one with most
+    inliers whose normal is within ``max_floor_deg`` of the cameras' up (their mean -y axis, ``c2w
+    (V, 4, 4)``) and below every camera. Returns ``(4,)`` ``(n, d)`` with ``n`` pointing up, or None."""
+    up = -c2w[:, :3, 1].mean(0)
+    up = up / max(float(np.linalg.norm(up)), 1e-12)
+    best = None
+    for row in planes:
+        n, d = row[:3], row[3]
+        cos = float(n @ up)
+        if abs(cos) < np.cos(np.deg2rad(config.max_floor_deg)):
+            continue
+        s = np.sign(cos)
+        heights = c2w[:, :3, 3] @ (s * n) - s * d
+        if (heights >= config.min_height_m).all() and (best is None or row[4] > best[4]):
+            best = np.concatenate([s * n, [s * d, row[4]]])
+    return None if best is None else best[:4]
+
+
+def floor_cells(
+    pl: PlanePriors,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    floor: np.ndarray,
+    shape: tuple[int, int],
+    stride: int,
+    config: WallConfig,
+) -> np.ndarray:
+    """``(h, w)`` bool: the cells of a view's plane priors ``pl`` (camera ``K``, ``c2w``, image
+    ``shape``) that lie on ``floor`` ``(4,)``."""
+    h, w = shape[0] // stride, shape[1] // stride
+    out = np.zeros((h, w), bool)
+    if not len(pl.depth):
+        return out
+    world = (_camera_rays(K, pl.pixel) * pl.depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
+    on = np.abs(world @ floor[:3] - floor[3]) < config.on_floor_rel * pl.depth
+    cells = np.clip((pl.pixel[on] // stride).astype(int), 0, [w - 1, h - 1])
+    out[cells[:, 1], cells[:, 0]] = True
+    return out
+
+
+def paint_walls(
+    labels: np.ndarray,
+    on_floor: np.ndarray,
+    taken: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    floor: np.ndarray,
+    directions: np.ndarray,
+    stride: int,
+    config: WallConfig,
+) -> PlanePriors:
+    """One view's wall priors.
+
+    Args:
+        labels: ``(h, w)`` colour regions of its grid cells (-1: none); on_floor: ``(h, w)`` its floor
+        cells (:func:`floor_cells`); taken: ``(h, w)`` cells that hold plane priors already; K ``(3,
+        3)``, c2w ``(4, 4)``; floor ``(4,)`` from :func:`floor_plane`; directions ``(D, 3)`` the scene's
+        main directions, world frame; stride: the grid cell in pixels.
+    Returns:
+        one depth per painted cell centre, region ``WALL_LABEL + region``.
+    """
+    h, w = labels.shape
+    rot, origin = c2w[:3, :3], c2w[:3, 3]
+    walls = [m for m in directions if abs(float(m @ floor[:3])) < config.max_up_cos]
+    centres = cell_centres(h, w, stride)
+    flat = labels.ravel()
+    out_px, out_z, out_r = [], [], []
+    for region in np.unique(flat[flat >= 0]) if walls else []:
+        cells = np.flatnonzero(flat == region)
+        if taken.ravel()[cells].mean() > config.max_taken:
+            continue
+        rows, cols = np.divmod(cells, w)
+        edge = rows + 1 < h
+        edge[edge] = on_floor[rows[edge] + 1, cols[edge]] & (labels[rows[edge] + 1, cols[edge]] != region)
+        if edge.sum() < config.min_contacts:
+            continue
+        # the contact points: the rays through the cells' bottom edges meet the floor
+        pixel = np.stack([cols[edge] * stride + (stride - 1) / 2, (rows[edge] + 1) * stride - 0.5], -1)
+        rays = _camera_rays(K, pixel) @ rot.T
+        denom = rays @ floor[:3]
+        t = (floor[3] - origin @ floor[:3]) / np.where(np.abs(denom) > 1e-9, denom, 1e-9)
+        contacts = origin + t[t > 0, None] * rays[t > 0]
+        if len(contacts) < config.min_contacts:
+            continue
+        offsets = [contacts @ m for m in walls]
+        spread = [float(np.median(np.abs(o - np.median(o)))) for o in offsets]
+        k = int(np.argmin(spread))
+        if spread[k] > config.max_spread_m:
+            continue
+        n, d = walls[k], float(np.median(offsets[k]))
+        free = cells[~taken.ravel()[cells]]
+        cam_rays = _camera_rays(K, centres[free])
+        dot = cam_rays @ (rot.T @ n)
+        z = (d - origin @ n) / np.where(np.abs(dot) > 1e-9, dot, 1e-9)
+        above = (origin + z[:, None] * (cam_rays @ rot.T)) @ floor[:3] - floor[3] > -config.max_spread_m
+        ok = (z > 0) & (np.abs(dot) / np.linalg.norm(cam_rays, axis=1) >= config.min_cos) & above
+        if ok.any():
+            out_px.append(centres[free[ok]])
+            out_z.append(z[ok])
+            out_r.append(np.full(ok.sum(), WALL_LABEL + int(region), np.int64))
+    if not out_px:
+        return PlanePriors.empty()
+    depth = np.concatenate(out_z).astype(np.float32)
+    return PlanePriors(
+        np.concatenate(out_px).astype(np.float32),
+        depth,
+        np.full(len(depth), config.certainty, np.float32),
+        np.concatenate(out_r),
+        len(out_px),
+    )

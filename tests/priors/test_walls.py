@@ -1,0 +1,64 @@
+"""Walls raised from their floor line (sparis.priors.walls), by hand.
+
+World z up; the camera stands 1.41 m high at the origin looking along +y (OpenCV axes: x right, y down,
+so its y axis is world -z), f = 50 px, principal point (48, 32), 8-pixel cells. A wall y = 3 then meets
+the floor at pixel row 32 + 50 * 1.41 / 3 = 55.5: exactly the edge between cell rows 6 and 7.
+"""
+
+import numpy as np
+
+from sparis.priors.walls import WALL_LABEL, WallConfig, floor_plane, paint_walls
+
+K = np.array([[50.0, 0, 48], [0, 50.0, 32], [0, 0, 1]])
+C2W = np.eye(4)
+C2W[:3, :3] = np.array([[1.0, 0, 0], [0, 0, -1], [0, 1, 0]]).T  # columns: camera x, y, z in the world
+C2W[:3, 3] = (0.0, 0.0, 1.41)
+FLOOR = np.array([0.0, 0, 1, 0])  # z = 0, normal up
+
+
+def test_the_floor_is_the_upward_plane_below_every_camera():
+    planes = np.array(
+        [
+            [1.0, 0, 0, 0.0, 500],  # a wall
+            [0, 0, -1.0, 0.0, 300],  # the floor, its normal pointing down as found
+            [0, 0, 1.0, 2.5, 400],  # the ceiling: more inliers, but above the cameras
+        ]
+    )
+    np.testing.assert_allclose(floor_plane(planes, C2W[None], WallConfig()), [0, 0, 1, 0])
+    assert floor_plane(planes[[0]], C2W[None], WallConfig()) is None  # no upward plane
+
+
+def test_a_plain_region_resting_on_the_floor_becomes_the_wall_through_its_floor_line():
+    labels = np.zeros((8, 12), np.int64)
+    labels[7] = 1  # the floor's region
+    on_floor = np.zeros((8, 12), bool)
+    on_floor[7] = True
+    taken = on_floor.copy()  # the floor cells hold plane priors already
+    out = paint_walls(labels, on_floor, taken, K, C2W, FLOOR, np.eye(3), 8, WallConfig())
+    # every cell of the wall's region, at the wall's depth 3 (head-on: the same for every cell)
+    assert len(out.depth) == 7 * 12 and out.regions == 1
+    np.testing.assert_allclose(out.depth, 3.0, rtol=1e-9)
+    assert (out.region == WALL_LABEL).all() and (out.certainty == WallConfig().certainty).all()
+    # a region whose bottom edge rests on no floor cell (a cupboard's front, a doorway) gets nothing
+    none = paint_walls(labels, np.zeros_like(on_floor), taken, K, C2W, FLOOR, np.eye(3), 8, WallConfig())
+    assert len(none.depth) == 0
+    # turned 45 degrees the floor line runs along no main direction: its points spread, no wall
+    turn = np.eye(4)
+    c, s = np.cos(np.pi / 4), np.sin(np.pi / 4)
+    turn[:3, :3] = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
+    out = paint_walls(labels, on_floor, taken, K, turn @ C2W, FLOOR, np.eye(3), 8, WallConfig())
+    assert len(out.depth) == 0
+    loose = WallConfig(max_spread_m=10.0)  # (it is the spread that refuses it)
+    assert len(paint_walls(labels, on_floor, taken, K, turn @ C2W, FLOOR, np.eye(3), 8, loose).depth) > 0
+
+
+def test_floor_cells_are_the_cells_of_plane_priors_on_the_floor():
+    from sparis.priors.planes import PlanePriors
+    from sparis.priors.walls import floor_cells
+
+    # pixel (20, 60) sees the floor at z-depth 50 * 1.41 / (60 - 32) = 2.518; pixel (20, 10) the wall
+    pixel = np.array([[20.0, 60.0], [20.0, 10.0]], np.float32)
+    depth = np.array([50 * 1.41 / 28, 3.0], np.float32)
+    pl = PlanePriors(pixel, depth, np.ones(2, np.float32), np.zeros(2, np.int64), 1)
+    cells = floor_cells(pl, K, C2W, FLOOR, (64, 96), 8, WallConfig())
+    assert cells.shape == (8, 12) and cells.sum() == 1 and cells[7, 2]
