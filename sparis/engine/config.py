@@ -23,8 +23,6 @@ class TrainConfig:
     prior_rays: int = 256  #: prior rays per iteration (each with its matched source ray)
     plane_rays: int = 0  #: plane-prior rays per iteration (used when loss.plane > 0)
     stereo_rays: int = 0  #: stereo-prior rays per iteration (used when loss.stereo > 0)
-    free_points: int = 0  #: free-space points per iteration, from every view's priors (loss.free_space)
-    free_gap: float = 0.05  #: free-space points stop this fraction of the prior depth short of it
     lr: float = 5e-4  #: Adam learning rate of the MLPs (paper)
     lr_grid: float = 1e-2  #: Adam learning rate of the hash-grid features
     lr_decay: float = 0.1  #: exponential decay to this fraction over training
@@ -79,14 +77,13 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # 0.862 at 0.1, 0.892 at 1, 0.892 at 3). About 7.5 minutes of training on 2 cores.
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
-        loss=LossConfig(plane=0.05, surface_sdf=1.0, plane_normal=0.05, stereo=0.05, free_space=1.0),
+        loss=LossConfig(plane=0.05, surface_sdf=1.0, plane_normal=0.05, stereo=0.05),
         train=TrainConfig(
             iterations=700,
             rays=384,
             prior_rays=96,
             plane_rays=96,
             stereo_rays=96,
-            free_points=1024,
             coarse_to_fine=0.5,
             start_levels=2,
         ),
@@ -106,7 +103,7 @@ PROFILES: dict[str, ReconstructionConfig] = {
 #: The paper's Table 3 rows as configs over a profile (normals need normal priors in the input); its
 #: single-prior rows leave out the terms beyond the paper. The "without angular filter" row is a priors
 #: config: ``PriorConfig(use_angular_filter=False)``.
-_BEYOND_PAPER = {"plane": 0.0, "surface_sdf": 0.0, "stereo": 0.0, "free_space": 0.0}
+_BEYOND_PAPER = {"plane": 0.0, "surface_sdf": 0.0, "stereo": 0.0}
 ABLATIONS: dict[str, dict[str, float | bool]] = {
     "no_priors": {"depth": 0.0, "reprojection": 0.0, "normal": 0.0, **_BEYOND_PAPER},
     "normals": {"depth": 0.0, "reprojection": 0.0, **_BEYOND_PAPER},
@@ -117,7 +114,6 @@ ABLATIONS: dict[str, dict[str, float | bool]] = {
     "no_plane_priors": {"plane": 0.0},  # beyond the paper: what the plane priors add
     "no_surface_sdf": {"surface_sdf": 0.0},  # beyond the paper: what pinning the zero crossing adds
     "no_stereo": {"stereo": 0.0},  # beyond the paper: what the stereo priors add
-    "no_free_space": {"free_space": 0.0},  # beyond the paper: what the empty space before priors adds
 }
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from sparis.geometry.camera import backproject, camera_rays
+from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
 from sparis.models.batch import Group, Key, RayBatch, RayGroup
 from sparis.priors.build import ViewPriors
@@ -23,7 +23,6 @@ class RaySampler:
             priors; K ``(V, 3, 3)``,
             c2w ``(V, 4, 4)``: all bundle views, world frame; world_from_norm ``(4, 4)``.
         rng: the one random stream of the run (checkpointed with it).
-        free_gap: free-space points stop this fraction of their prior's depth short of it.
     """
 
     def __init__(
@@ -38,7 +37,6 @@ class RaySampler:
         c2w: torch.Tensor,
         world_from_norm: torch.Tensor,
         rng: np.random.Generator,
-        free_gap: float = 0.05,
     ):
         self.views, self.images, self.normals = views, images, normals
         self.priors, self.planes, self.stereo = priors, planes, stereo
@@ -48,44 +46,11 @@ class RaySampler:
         self.norm_from_world = torch.linalg.inv(world_from_norm)
         self.scale = float(self.norm_from_world[0, 0])
         self.height, self.width = next(iter(images.values())).shape[:2]
-        self.free_gap = free_gap
-        self.free_view, self.free_end, self.free_weight = self._free_table()
         # each plane prior's plane normal, world frame (camera-frame normal rotated by c2w)
         self.plane_normals = {
             v: self._tensor(plane_normals(pl, K[v].cpu().numpy())) @ c2w[v, :3, :3].T.float()
             for v, pl in planes.items()
         }
-
-    def _free_table(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """Every view's triangulated and stereo prior points as ``view (N,)``, point ``(N, 3)`` normalised
-        frame and certainty ``(N,)``: the segment from the view's centre to each point is empty space."""
-        views, ends, weights = [], [], []
-        for v in self.views:
-            rows = []
-            if v in self.priors:
-                rows.append((self.priors[v].pixel, self.priors[v].depth, self.priors[v].certainty))
-            if v in self.stereo:
-                rows.append((self.stereo[v].pixel, self.stereo[v].depth, self.stereo[v].certainty))
-            for pixel, depth, certainty in rows:
-                if not len(depth):
-                    continue
-                world = backproject(self.K[v], self.c2w[v], self._tensor(pixel), self._tensor(depth))
-                ends.append(transform_points(self.norm_from_world, world))
-                views.append(torch.full((len(depth),), v, dtype=torch.long, device=self.device))
-                weights.append(self._tensor(certainty))
-        if not ends:
-            empty = torch.zeros(0, device=self.device)
-            return empty.long(), empty.reshape(0, 3), empty
-        return torch.cat(views), torch.cat(ends), torch.cat(weights)
-
-    def _add_free(self, batch: RayBatch, count: int) -> None:
-        """``count`` points uniform along random prior segments of any view, short of their prior by
-        ``free_gap`` of its depth (a prior's error grows with depth)."""
-        idx = torch.as_tensor(self.rng.integers(0, len(self.free_view), count), device=self.device)
-        frac = self._tensor(self.rng.random(count) * (1 - self.free_gap))
-        centres = transform_points(self.norm_from_world, self.c2w[self.free_view[idx], :3, 3])
-        batch.data[Key.FREE_POINTS] = centres + frac[:, None] * (self.free_end[idx] - centres)
-        batch.data[Key.FREE_WEIGHT] = self.free_weight[idx]
 
     def _rays(self, view: int, pixels: torch.Tensor) -> RayGroup:
         """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
@@ -100,12 +65,10 @@ class RaySampler:
     def _tensor(self, a: np.ndarray) -> torch.Tensor:
         return torch.as_tensor(a, device=self.device).float()
 
-    def sample(
-        self, rays: int, prior_rays: int, plane_rays: int, stereo_rays: int = 0, free_points: int = 0
-    ) -> RayBatch:
+    def sample(self, rays: int, prior_rays: int, plane_rays: int, stereo_rays: int = 0) -> RayBatch:
         """One batch: ``rays`` colour rays of a random view, ``prior_rays`` of its priors (each with its
         source ray), ``plane_rays`` of its plane priors and ``stereo_rays`` of its stereo priors, where
-        it has them; and ``free_points`` free-space points in front of any view's priors."""
+        it has them."""
         view = int(self.rng.choice(self.views))
         idx = torch.as_tensor(self.rng.integers(0, self.width * self.height, rays), device=self.device)
         pix = torch.stack([idx % self.width, idx // self.width], -1).float()
@@ -134,8 +97,6 @@ class RaySampler:
             batch.groups[Group.STEREO] = group
             batch.data[Key.STEREO_DEPTH] = self._ray_depth(self._tensor(stereo.depth[sel]), group.dirs, view)
             batch.data[Key.STEREO_CERTAINTY] = self._tensor(stereo.certainty[sel])
-        if free_points > 0 and len(self.free_view):
-            self._add_free(batch, free_points)
         return batch
 
     def _add_priors(self, batch: RayBatch, view: int, pri: ViewPriors, count: int) -> None:

@@ -108,7 +108,6 @@ class Trainer:
             self.c2w,
             self.world_from_norm,
             self.rng,
-            config.train.free_gap,
         )
         self.model = SurfaceModel(config.field, config.render, bundle.num_views, config.loss).to(dev)
         cfg = config.train
@@ -143,8 +142,7 @@ class Trainer:
 
     def batch(self) -> RayBatch:
         cfg = self.config.train
-        free = cfg.free_points if self.config.loss.free_space > 0 else 0
-        return self.sampler.sample(cfg.rays, cfg.prior_rays, cfg.plane_rays, cfg.stereo_rays, free)
+        return self.sampler.sample(cfg.rays, cfg.prior_rays, cfg.plane_rays, cfg.stereo_rays)
 
     # --- optimisation ------------------------------------------------------------------------------
 

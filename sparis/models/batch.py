@@ -39,8 +39,6 @@ class Key(StrEnum):
     PLANE_NORMAL = "plane_normal"  #: (Q, 3) the plane's unit normal, world frame (zero: unknown)
     STEREO_DEPTH = "stereo_depth"  #: (S,) stereo-prior ray depth of the stereo rays (normalised units)
     STEREO_CERTAINTY = "stereo_certainty"  #: (S,)
-    FREE_POINTS = "free_points"  #: (F, 3) points in front of a prior depth (normalised frame): empty space
-    FREE_WEIGHT = "free_weight"  #: (F,) the certainty of the prior each point lies in front of
 
 
 @dataclass
@@ -100,4 +98,3 @@ class Outputs:
     grad: torch.Tensor  #: (R * S, 3) SDF gradients at every render sample
     surface_sdf: torch.Tensor | None = None  #: SDF at the prior surface points (``surface_points`` order)
     eikonal_grad: torch.Tensor | None = None  #: (M, 3) SDF gradients at extra uniform points
-    free_sdf: torch.Tensor | None = None  #: (F,) SDF at the batch's free-space points

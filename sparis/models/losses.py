@@ -25,7 +25,6 @@ class LossConfig:
     surface_sdf: float = 0.0  #: beyond the paper (Geo-NeuS): |SDF| at the prior points, normalised units
     plane_normal: float = 0.0  #: beyond the paper: the normal loss (Eq. 15) on plane rays, to their plane
     stereo: float = 0.0  #: beyond the paper: relative depth to the stereo priors (sparis.priors.mvs)
-    free_space: float = 0.0  #: beyond the paper: SDF >= 0 in front of the prior depths (empty space)
     depth_both_rays: bool = True  #: authors' code: depth loss on the reference and the source ray
     reprojection_both_ways: bool = True  #: authors' code: reprojection in both directions
     reprojection_l2: bool = True  #: authors' code: L2 pixel distance (paper: L1)
@@ -88,13 +87,6 @@ def surface_sdf_loss(sdf: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
     Laplace density lies behind the zero crossing (by about a third of beta head-on), so depth losses
     alone leave the surface in front of its priors; this term pins the zero crossing itself."""
     return (weight * sdf.abs()).sum() / weight.sum().clamp(min=1e-6)
-
-
-def free_space_loss(sdf: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
-    """Weighted mean ``max(0, -f(p))`` at points a camera sees through to a prior depth: ``(F,)`` each ->
-    scalar. The space in front of a confirmed depth is empty, so a negative SDF there is a blob; only
-    the sign is asked (a point may lie near some other surface, so no distance is)."""
-    return (weight * torch.relu(-sdf)).sum() / weight.sum().clamp(min=1e-6)
 
 
 def eikonal_loss(grad: torch.Tensor) -> torch.Tensor:
@@ -189,8 +181,6 @@ def total_loss(out: Outputs, batch: RayBatch, config: LossConfig) -> dict[str, t
         terms["surface_sdf"] = config.surface_sdf * surface_sdf_loss(
             out.surface_sdf, surface_weights(batch, config)
         )
-    if config.free_space > 0 and out.free_sdf is not None and len(out.free_sdf):
-        terms["free_space"] = config.free_space * free_space_loss(out.free_sdf, batch[Key.FREE_WEIGHT])
     if config.normal > 0 and Key.NORMAL in batch:
         terms["normal"] = config.normal * normal_loss(rgb["normal"], batch[Key.NORMAL])
     if config.eikonal > 0:

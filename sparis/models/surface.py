@@ -9,7 +9,7 @@ import torch
 from torch import nn
 
 from sparis.fields.sdf import ColourField, FieldConfig, SDFField
-from sparis.models.batch import Key, Outputs, RayBatch
+from sparis.models.batch import Outputs, RayBatch
 from sparis.models.losses import LossConfig, surface_points, total_loss
 from sparis.rendering.volume import composite_weights, laplace_density, ray_box, sample_pdf, stratified
 
@@ -97,8 +97,6 @@ class SurfaceModel(nn.Module):
         out = Outputs(batch.split(rendered), grad)
         if cfg.surface_sdf > 0:
             out.surface_sdf = self.sdf.sdf(surface_points(batch))
-        if cfg.free_space > 0 and Key.FREE_POINTS in batch:
-            out.free_sdf = self.sdf.sdf(batch[Key.FREE_POINTS])
         if cfg.eikonal > 0 and cfg.eikonal_points > 0:
             b = self.render_config.bound
             pts = (torch.rand(cfg.eikonal_points, 3, device=rays.origins.device) * 2 - 1) * b

@@ -27,7 +27,6 @@ ABLATION_NAMES = (
     "no_plane_priors",
     "no_surface_sdf",
     "no_stereo",
-    "no_free_space",
 )
 SAMPLING_NAMES = ("all", "uniform", "coverage")
 MATCHER_NAMES = ("xfeat", "sift", "onnx")

@@ -482,51 +482,6 @@ def test_stereo_priors_round_trip_and_train_as_their_own_rays_only_when_weighted
     assert "stereo" in trainer.step()
 
 
-def test_free_space_points_lie_in_front_of_every_prior_and_train_only_when_weighted(tiny_bundle):
-    dense = _dense_priors(tiny_bundle)
-    ys, xs = np.mgrid[0:32:2, 0:32:2]
-    pixel = np.stack([xs.ravel(), ys.ravel()], -1).astype(np.float32)
-    stereo = {
-        v: StereoPriors(
-            pixel,
-            tiny_bundle.extra("depth", v)[ys.ravel(), xs.ravel()].astype(np.float32),
-            np.full(len(pixel), 0.8, np.float32),
-        )
-        for v in dense
-    }
-    write_priors(tiny_bundle, PriorSet(dense, stereo=stereo), {"config": {}})
-    cfg = smoke(5)
-    assert Key.FREE_POINTS not in Trainer(tiny_bundle, cfg).batch()  # smoke: loss.free_space = 0
-    cfg = dataclasses.replace(
-        cfg,
-        loss=dataclasses.replace(cfg.loss, stereo=0.05, free_space=1.0),
-        train=dataclasses.replace(cfg.train, stereo_rays=16, free_points=64, free_gap=0.1),
-    )
-    trainer = Trainer(tiny_bundle, cfg)
-    # the table holds every view's triangulated and stereo priors
-    assert len(trainer.sampler.free_view) == sum(len(dense[v].depth) + len(pixel) for v in dense)
-    batch = trainer.batch()
-    points = batch[Key.FREE_POINTS].double()
-    assert points.shape == (64, 3) and batch[Key.FREE_WEIGHT].shape == (64,)
-    world = points @ torch.as_tensor(tiny_bundle.world_from_normalised[:3, :3]).T
-    world = world + torch.as_tensor(tiny_bundle.world_from_normalised[:3, 3])
-    # each point lies on the ray of some view's prior, at most 90 % of the way to it: seen from that
-    # view it is in front of the (GT) surface by at least the gap
-    in_front = torch.zeros(64, dtype=torch.bool)
-    for v in dense:
-        c2w = torch.as_tensor(tiny_bundle.c2w[v])
-        cam = (world - c2w[:3, 3]) @ c2w[:3, :3]
-        uv = cam[:, :2] / cam[:, 2:] @ torch.as_tensor(tiny_bundle.K[v][:2, :2]).T
-        uv = (uv + torch.as_tensor(tiny_bundle.K[v][:2, 2])).round().long()
-        inside = (cam[:, 2] > 0) & (uv >= 0).all(-1) & (uv[:, 0] < 32) & (uv[:, 1] < 32)
-        z = torch.zeros(64, dtype=torch.float64)
-        depth = torch.as_tensor(tiny_bundle.extra("depth", v)).double()
-        z[inside] = depth[uv[inside, 1], uv[inside, 0]]
-        in_front |= inside & (cam[:, 2] <= 0.9 * z + 1e-3)
-    assert in_front.all()
-    assert "free_space" in trainer.step()
-
-
 def test_priors_marked_off_their_plane_leave_the_training_set_only_with_planes(tiny_bundle):
     dense = _dense_priors(tiny_bundle)
     view = next(iter(dense))

@@ -77,29 +77,3 @@ def test_stereo_term_is_the_certainty_weighted_relative_depth_and_gated_by_its_w
     terms = total_loss(out, batch, LossConfig(stereo=0.05, eikonal=0.0))
     assert torch.isclose(terms["stereo"], torch.tensor(0.05 * 0.1125))
     assert "stereo" not in total_loss(out, batch, LossConfig(eikonal=0.0))  # weight 0: no term
-
-
-def test_free_space_term_penalises_only_negative_sdf_weighted_by_certainty():
-    from sparis.models.batch import Group, Key, Outputs, RayBatch, RayGroup
-    from sparis.models.losses import LossConfig, free_space_loss, total_loss
-
-    # SDF +0.3 (empty, as it should be), -0.2 and -0.1 (blobs); certainties 1, 0.5, 0.5:
-    # (0 + 0.5 * 0.2 + 0.5 * 0.1) / 2 = 0.075
-    sdf = torch.tensor([0.3, -0.2, -0.1], requires_grad=True)
-    weight = torch.tensor([1.0, 0.5, 0.5])
-    loss = free_space_loss(sdf, weight)
-    assert torch.isclose(loss, torch.tensor(0.075))
-    loss.backward()
-    # the empty point gets no gradient; a blob point is pushed up (the loss falls as its SDF rises)
-    assert sdf.grad is not None and sdf.grad[0] == 0
-    assert torch.allclose(sdf.grad[1:], torch.tensor([-0.25, -0.25]))
-    ray = RayGroup(torch.zeros(1, 3), torch.tensor([[0.0, 0.0, 1.0]]), torch.zeros(1, dtype=torch.long))
-    batch = RayBatch(
-        {Group.RGB: ray},
-        {Key.RGB: torch.zeros(1, 3), Key.FREE_POINTS: torch.zeros(3, 3), Key.FREE_WEIGHT: weight},
-    )
-    per_ray = {"rgb": torch.zeros(1, 3), "depth": torch.ones(1), "normal": torch.zeros(1, 3)}
-    out = Outputs(batch.split(per_ray), grad=torch.ones(1, 3) / 3**0.5, free_sdf=sdf.detach())
-    terms = total_loss(out, batch, LossConfig(free_space=2.0, eikonal=0.0))
-    assert torch.isclose(terms["free_space"], torch.tensor(2 * 0.075))
-    assert "free_space" not in total_loss(out, batch, LossConfig(eikonal=0.0))  # weight 0: no term
