@@ -119,7 +119,9 @@ def choose_sources(
     return out
 
 
-def frustum_points(K: np.ndarray, c2w: np.ndarray, hw: tuple[int, int], depth: float, grid: int = 8):
+def frustum_points(
+    K: np.ndarray, c2w: np.ndarray, hw: tuple[int, int], depth: float, grid: int = 8
+) -> np.ndarray:
     """``(grid * grid, 3)`` world points: a grid of cell-centre pixels of an ``(h, w)`` image of camera
     ``K (3, 3)``, ``c2w (4, 4)`` at z-depth ``depth`` (what a view without priors is taken to see)."""
     h, w = hw
