@@ -22,6 +22,7 @@ from sparis.priors.planes import (
     PlaneConfig,
     PlanePriors,
     _camera_rays,
+    _cell_map,
     cell_centres,
     cell_grid,
     drop_free_space_regions,
@@ -209,9 +210,7 @@ def within_extents(
 
 def _cells(pl: PlanePriors, h: int, w: int, stride: int) -> np.ndarray:
     """``(h, w)`` bool: the grid cells holding one of ``pl``'s priors."""
-    out = np.zeros((h, w), bool)
-    out[(pl.pixel[:, 1] // stride).astype(int), (pl.pixel[:, 0] // stride).astype(int)] = True
-    return out
+    return _cell_map(pl, h, w, stride) >= 0
 
 
 def _on_planes(
@@ -406,10 +405,7 @@ def add_scene_planes(
     h, w = shape[0] // s, shape[1] // s
     painted = {}
     for p in with_priors:
-        taken = np.zeros((h, w), bool)
-        if p.view in planes:
-            own = planes[p.view].pixel
-            taken[(own[:, 1] // s).astype(int), (own[:, 0] // s).astype(int)] = True
+        taken = _cells(planes[p.view], h, w, s) if p.view in planes else np.zeros((h, w), bool)
         # every view's priors that this view sees: a floor prior of one view supports the floor in all
         idx, px, z = visible_points(
             world_all, K[p.view], c2w[p.view], shape, config.zbuffer_px, config.zbuffer_rel

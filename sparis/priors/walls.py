@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sparis.priors.planes import PlanePriors, _camera_rays, cell_centres
+from sparis.priors.planes import PlanePriors, _camera_rays, _cell_map, cell_centres
 
 #: region labels of walls painted from their floor line start here (above the scene planes' labels)
 WALL_LABEL = 1 << 41
@@ -69,14 +69,11 @@ def floor_cells(
     """``(h, w)`` bool: the cells of a view's plane priors ``pl`` (camera ``K``, ``c2w``, image
     ``shape``) that lie on ``floor`` ``(4,)``."""
     h, w = shape[0] // stride, shape[1] // stride
-    out = np.zeros((h, w), bool)
     if not len(pl.depth):
-        return out
+        return np.zeros((h, w), bool)
     world = (_camera_rays(K, pl.pixel) * pl.depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
     on = np.abs(world @ floor[:3] - floor[3]) < config.on_floor_rel * pl.depth
-    cells = np.clip((pl.pixel[on] // stride).astype(int), 0, [w - 1, h - 1])
-    out[cells[:, 1], cells[:, 0]] = True
-    return out
+    return _cell_map(pl.subset(on), h, w, stride) >= 0
 
 
 def paint_walls(
