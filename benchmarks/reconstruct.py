@@ -249,6 +249,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--only", default=None, help="headline: only the scenes of this kind (realistic, cabinet)")
     p.add_argument("--views", type=int, default=None, help="headline: only the scenes with this many views")
     p.add_argument("--seed", type=int, default=None, help="headline: only the scenes of this toy seed")
+    p.add_argument(
+        "--config", default=None, help='method config fields as JSON over every row: {"loss.depth": 0.02}'
+    )
     p.add_argument("--keep", default=None, help="save every row's meshes, views and output under this folder")
     p.add_argument(
         "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"
@@ -261,6 +264,18 @@ def main(argv: list[str] | None = None) -> int:
     base = {"profile": "smoke" if args.tiny else args.profile}
     if args.iterations:
         base["iterations"] = args.iterations
+    if args.config:
+        try:
+            base["config"] = json.loads(args.config)
+        except json.JSONDecodeError as err:
+            p.error(f"--config: not JSON ({err})")
+        from sparis.pipeline.options import JobOptions, OptionError
+        from sparis.pipeline.run import configs
+
+        try:
+            configs(JobOptions(config=base["config"]))
+        except OptionError as err:
+            p.error(f"--config: {err}")
     start = time.perf_counter()
     rows = []
     for job in _jobs(args, base, rows_wanted):

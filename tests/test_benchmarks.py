@@ -27,6 +27,17 @@ def test_reconstruct_benchmark_tiny_mode(capsys):
     assert {"walls", "objects"} <= set(row["by_part"]) <= set(ROOM_PARTS)
 
 
+def test_reconstruct_benchmark_config_is_checked_before_any_row(capsys):
+    import pytest
+
+    with pytest.raises(SystemExit):
+        main(["--tiny", "--config", '{"loss.no_such_term": 1}'])
+    assert "config.loss.no_such_term" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["--tiny", "--config", "{not json"])
+    assert "not JSON" in capsys.readouterr().err
+
+
 def test_room_parts_by_the_room_box():
     box = np.array([[0.0, 0, 0], [4.0, 3, 2.5]])
     points = np.array([[2, 1, 0.01], [2, 1, 2.49], [0.02, 1, 1], [2, 2.99, 1], [2, 1, 1], [0, 0, 0]])

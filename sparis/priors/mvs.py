@@ -47,9 +47,11 @@ class MVSConfig:
     #: a view with fewer prior points aims its sources at its frustum at the scene's median prior
     #: depth and sweeps the whole scene's depth range
     min_points: int = 32
-    #: every so many stereo depths join the plane fits (0: none; seed 7 at 4: plane priors 48k -> 60k
-    #: cells, the far wall y=0 90 -> 95 % within 5 cm, but F 0.792 -> 0.783: off)
-    plane_stride: int = 0
+    #: every so many stereo depths join the plane fits, the scene's main directions and its planes (0:
+    #: none). With 10 views the triangulated priors alone gave seed 7 one main direction (no floor) and
+    #: scene-plane depths a median 1 m off; at 4: three directions, 1.1 cm, F 0.31 -> 0.40 (seed 8 at
+    #: 20 views: 0.69 -> 0.75)
+    plane_stride: int = 4
 
 
 @dataclass
