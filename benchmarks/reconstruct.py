@@ -9,6 +9,7 @@ JSON document.
     python -m benchmarks.reconstruct --quick      # one scene: realistic seed 7, 20 views
     python -m benchmarks.reconstruct --tiny       # the tiny scene, smoke profile (CI sanity check)
     python -m benchmarks.reconstruct --seed 8 --views 20 --only realistic   # one headline row
+    python -m benchmarks.reconstruct --quick --config '{"priors.stereo.plane_stride": 0}'   # a variant
     python -m benchmarks.reconstruct --ablation   # the paper's Table 3 rows on realistic seed 7
     python -m benchmarks.reconstruct --scaling    # cost against views (cabinet 10/20/40) and resolution
 
