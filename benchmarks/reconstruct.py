@@ -270,11 +270,13 @@ def main(argv: list[str] | None = None) -> int:
             base["config"] = json.loads(args.config)
         except json.JSONDecodeError as err:
             p.error(f"--config: not JSON ({err})")
+        if not isinstance(base["config"], dict):
+            p.error('--config: a JSON object of dotted field names, such as {"loss.depth": 0.02}')
         from sparis.pipeline.options import JobOptions, OptionError
         from sparis.pipeline.run import configs
 
-        try:
-            configs(JobOptions(config=base["config"]))
+        try:  # a bad field fails here, not in every row's process
+            configs(JobOptions(**base))
         except OptionError as err:
             p.error(f"--config: {err}")
     start = time.perf_counter()

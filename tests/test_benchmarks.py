@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 
 from benchmarks.reconstruct import main
 from benchmarks.scenes import ROOM_PARTS, room_parts
@@ -27,15 +28,18 @@ def test_reconstruct_benchmark_tiny_mode(capsys):
     assert {"walls", "objects"} <= set(row["by_part"]) <= set(ROOM_PARTS)
 
 
-def test_reconstruct_benchmark_config_is_checked_before_any_row(capsys):
-    import pytest
-
+@pytest.mark.parametrize(
+    ("config", "says"),
+    [
+        ('{"loss.no_such_term": 1}', "config.loss.no_such_term"),
+        ("{not json", "not JSON"),
+        ("5", "JSON object"),
+    ],
+)
+def test_reconstruct_benchmark_config_is_checked_before_any_row(capsys, config, says):
     with pytest.raises(SystemExit):
-        main(["--tiny", "--config", '{"loss.no_such_term": 1}'])
-    assert "config.loss.no_such_term" in capsys.readouterr().err
-    with pytest.raises(SystemExit):
-        main(["--tiny", "--config", "{not json"])
-    assert "not JSON" in capsys.readouterr().err
+        main(["--tiny", "--config", config])
+    assert says in capsys.readouterr().err
 
 
 def test_room_parts_by_the_room_box():
