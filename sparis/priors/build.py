@@ -148,7 +148,12 @@ def match_pairs(
         m = matcher.match(feats[a], feats[b], F.numpy(), gate)
         if config.matcher.refine:
             m = refine_subpixel(
-                grey[a], grey[b], m, config.matcher.refine_window, config.matcher.refine_max_shift
+                grey[a],
+                grey[b],
+                m,
+                config.matcher.refine_window,
+                config.matcher.refine_max_shift,
+                config.matcher.refine_exposure,
             )
         raw = PairMatches(a, b, m.xy_a, m.xy_b, m.certainty, np.ones_like(m.certainty), len(m.certainty))
         out.append(_gated(raw, F, gate, config))

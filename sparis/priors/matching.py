@@ -47,6 +47,9 @@ class MatcherConfig:
     refine: bool = True  #: refine matched source pixels to sub-pixel by Lucas-Kanade on the images
     refine_window: int = 15  #: refinement window, pixels
     refine_max_shift: float = 4.0  #: drop matches the refinement moves farther than this, pixels
+    #: before refinement, map image a's brightness onto b's by a gain and offset fitted at the matches
+    #: (auto-exposure: Lucas-Kanade assumes equal brightness, and lost every match of pairs 3x apart)
+    refine_exposure: bool = True
     onnx_model: str | None = None  #: onnx: path to the dense matcher model
     onnx_max_matches: int = 10000  #: onnx: matches sampled from the dense warp (most certain first)
     device: str = "cpu"  #: torch device for xfeat
@@ -109,15 +112,25 @@ def guided_mutual_nn(
 
 
 def refine_subpixel(
-    grey_a: np.ndarray, grey_b: np.ndarray, m: Matches, window: int, max_shift: float
+    grey_a: np.ndarray,
+    grey_b: np.ndarray,
+    m: Matches,
+    window: int,
+    max_shift: float,
+    match_exposure: bool = True,
 ) -> Matches:
     """Lucas-Kanade refinement of the source pixels of matches, starting at the matched position.
 
     Keypoint detectors localise to about a pixel; depth priors need better (their error grows as
     pixel error over triangulation angle). Matches that fail or move farther than ``max_shift`` go.
+    ``match_exposure``: image a's brightness is first mapped onto b's (:func:`exposure_fit`), since
+    Lucas-Kanade assumes it equal.
     """
     if len(m.certainty) == 0:
         return m
+    if match_exposure:
+        gain, offset = exposure_fit(grey_a, grey_b, m.xy_a, m.xy_b)
+        grey_a = np.clip(grey_a.astype(np.float32) * gain + offset, 0, 255).astype(np.uint8)
     moved, status, _ = cv2.calcOpticalFlowPyrLK(
         grey_a,
         grey_b,
@@ -131,6 +144,42 @@ def refine_subpixel(
     moved = moved.reshape(-1, 2)
     ok = (status.ravel() == 1) & (np.linalg.norm(moved - m.xy_b, axis=1) <= max_shift)
     return Matches(m.xy_a[ok], moved[ok].astype(np.float32), m.certainty[ok])
+
+
+def exposure_fit(
+    grey_a: np.ndarray,
+    grey_b: np.ndarray,
+    xy_a: np.ndarray,
+    xy_b: np.ndarray,
+    box: int = 9,
+    min_matches: int = 10,
+    max_gain: float = 8.0,
+) -> tuple[float, float]:
+    """Gain and offset with ``b ~ gain * a + offset`` between two grey images, from the mean brightness
+    of a ``box`` square around each match (``xy_a``, ``xy_b``: ``(N, 2)`` pixels): a least-squares line,
+    refitted twice with Cauchy weights so that wrong matches and occlusions fade out. ``(1, 0)`` with
+    fewer than ``min_matches`` matches, or when the gain leaves ``[1 / max_gain, max_gain]``."""
+    if len(xy_a) < min_matches:
+        return 1.0, 0.0
+
+    def sample(grey: np.ndarray, xy: np.ndarray) -> np.ndarray:
+        mean = cv2.blur(grey.astype(np.float32), (box, box))
+        h, w = grey.shape[:2]
+        px = np.rint(xy).astype(np.int64)
+        return mean[px[:, 1].clip(0, h - 1), px[:, 0].clip(0, w - 1)].astype(np.float64)
+
+    va, vb = sample(grey_a, xy_a), sample(grey_b, xy_b)
+    A = np.stack([va, np.ones_like(va)], 1)
+    weight = np.ones_like(va)
+    gain, offset = 1.0, 0.0
+    for _ in range(3):
+        gain, offset = np.linalg.lstsq(A * weight[:, None], vb * weight, rcond=None)[0]
+        residual = vb - (gain * va + offset)
+        scale = 1.4826 * np.median(np.abs(residual)) + 1e-3
+        weight = 1.0 / (1.0 + (residual / (2.0 * scale)) ** 2)
+    if not (np.isfinite(gain) and np.isfinite(offset)) or not 1 / max_gain <= gain <= max_gain:
+        return 1.0, 0.0
+    return float(gain), float(offset)
 
 
 class MatcherUnavailable(SparisError, RuntimeError):

@@ -104,3 +104,111 @@ def _pair_depths(a, xy, other, obs, K, c2w, min_angle_deg) -> np.ndarray:
     tri = triangulate_midpoint(o_a, d_a, o_b[:, 0], d_b[:, 0], math.radians(min_angle_deg))
     cam = (tri.points - t(c2w[a][:3, 3])) @ t(c2w[a][:3, :3])
     return torch.where(tri.valid, cam[:, 2], torch.full_like(cam[:, 2], float("nan"))).numpy()
+
+
+def chained_tracks(
+    matches: Sequence[PairMatches],
+    views: Sequence[int],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    max_tracks: int,
+    min_angle_deg: float = 1.0,
+    min_views: int = 3,
+    link_px: float = 1.0,
+    seed: int = 0,
+) -> Tracks:
+    """Tracks chained through every pair, not only from one centre view: matches ``a-b`` and ``b-c`` of
+    one point join through view ``b`` (its two pixels lie within ``link_px``: sub-pixel refinement moves
+    a ``b`` side a little), so a point seen in views 2, 3 and 4 is one track even where pair ``2-4``
+    missed it. Sparse captures need this: their views share few points, and most that three views see
+    were matched pair by pair along the chain (the 10-view room: 127 star tracks of three views or more).
+
+    A track whose pixels in one view lie farther apart than ``2 * link_px`` (two different points chained
+    by a wrong match) goes. The centre is the track's lowest view, its pixel the mean of its pixels
+    there; the initial depth is the median of the two-view triangulations with the centre (as
+    :func:`star_tracks`). At most ``max_tracks`` seen by ``min_views`` or more, those seen by the most
+    views first (ties at random)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    index = {v: i for i, v in enumerate(views)}
+    pms = [pm for pm in matches if pm.a in index and pm.b in index and len(pm.xy_a)]
+    if not pms:
+        return _empty_tracks()
+    # nodes: both ends of every match (2i: view a's, 2i + 1: view b's)
+    cam = np.stack([np.concatenate([np.full(len(pm.xy_a), index[pm.a]) for pm in pms]),
+                    np.concatenate([np.full(len(pm.xy_a), index[pm.b]) for pm in pms])], 1).reshape(-1)
+    xy = np.stack([np.concatenate([pm.xy_a for pm in pms]), np.concatenate([pm.xy_b for pm in pms])], 1)
+    xy = xy.reshape(-1, 2).astype(np.float64)
+    n = len(cam)
+    src, dst = [np.arange(0, n, 2)], [np.arange(1, n, 2)]
+    for v in np.unique(cam):
+        rows = np.flatnonzero(cam == v)
+        close = cKDTree(xy[rows]).query_pairs(link_px, output_type="ndarray")
+        src.append(rows[close[:, 0]])
+        dst.append(rows[close[:, 1]])
+    s, d = np.concatenate(src), np.concatenate(dst)
+    graph = coo_matrix((np.ones(len(s), np.int8), (s, d)), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    # one observation per (track, view): the mean pixel; its spread finds chains through wrong matches
+    key = label.astype(np.int64) * len(views) + cam
+    groups, inverse, count = np.unique(key, return_inverse=True, return_counts=True)
+    inverse = inverse.reshape(-1)
+    mean = np.stack([np.bincount(inverse, xy[:, k]) for k in range(2)], 1) / count[:, None]
+    spread = np.zeros(len(groups))
+    np.maximum.at(spread, inverse, np.linalg.norm(xy - mean[inverse], axis=1))
+    track, view = groups // len(views), groups % len(views)
+    bad = np.unique(track[spread > 2 * link_px])
+    ok = ~np.isin(track, bad)
+    track, view, pixel = track[ok], view[ok], mean[ok]
+    order = np.lexsort((view, track))  # each track's observations, its lowest view (the centre) first
+    track, view, pixel = track[order], view[order], pixel[order]
+    first = np.concatenate([[True], track[1:] != track[:-1]])
+    tid = np.cumsum(first) - 1
+    seen = np.bincount(tid)
+    # initial depth: median of the two-view triangulations with the centre
+    centre_of = np.flatnonzero(first)[tid]
+    other = ~first
+    depth = _pair_depths_multi(
+        view[centre_of[other]], pixel[centre_of[other]], view[other], pixel[other], K[list(views)],
+        c2w[list(views)], min_angle_deg,
+    )
+    good = np.isfinite(depth) & (depth > 0)
+    med = _group_median(tid[other][good], depth[good], len(seen))
+    usable = np.isfinite(med) & (seen >= min_views)
+    rng = np.random.default_rng(seed)
+    rank = np.lexsort((rng.random(len(seen)), -seen))
+    rank = rank[usable[rank]][:max_tracks]
+    keep = np.zeros(len(seen), bool)
+    keep[rank] = True
+    renum = np.cumsum(keep) - 1
+    cen = first & keep[tid]
+    obs = other & keep[tid]
+    if not cen.any():
+        return _empty_tracks()
+    return Tracks(
+        centre=torch.as_tensor(view[cen]),
+        pixel=torch.as_tensor(pixel[cen]),
+        depth=torch.as_tensor(med[tid[cen]]),
+        point=torch.as_tensor(renum[tid[obs]]),
+        view=torch.as_tensor(view[obs]),
+        observed=torch.as_tensor(pixel[obs]),
+    )
+
+
+def _empty_tracks() -> Tracks:
+    empty = torch.zeros(0, dtype=torch.long)
+    return Tracks(empty, torch.zeros(0, 2), torch.zeros(0), empty, empty, torch.zeros(0, 2))
+
+
+def _pair_depths_multi(ca, xa, cb, xb, K, c2w, min_angle_deg) -> np.ndarray:
+    """z-depth in camera ``ca`` of each two-view midpoint triangulation of ``xa`` in ``ca`` with ``xb``
+    in ``cb`` (camera indices into ``K``, ``c2w``; NaN where it fails)."""
+    t = lambda m: torch.as_tensor(np.asarray(m, np.float64))  # noqa: E731
+    o_a, d_a = camera_rays(t(K[ca]), t(c2w[ca]), t(xa)[:, None])
+    o_b, d_b = camera_rays(t(K[cb]), t(c2w[cb]), t(xb)[:, None])
+    tri = triangulate_midpoint(o_a[:, 0], d_a[:, 0], o_b[:, 0], d_b[:, 0], math.radians(min_angle_deg))
+    R, C = t(c2w[ca][:, :3, :3]), t(c2w[ca][:, :3, 3])
+    z = ((tri.points - C)[:, None, :] @ R)[:, 0, 2]
+    return torch.where(tri.valid, z, torch.full_like(z, float("nan"))).numpy()

@@ -12,6 +12,7 @@ from sparis.priors.matching import (
     MatcherUnavailable,
     Matches,
     guided_mutual_nn,
+    exposure_fit,
     make_matcher,
     refine_subpixel,
 )
@@ -70,6 +71,41 @@ def test_refinement_reaches_sub_pixel(room_bundle):
     err = np.linalg.norm(m.xy_b - (m.xy_a + shift), axis=1)
     assert len(err) > 0.8 * len(corners)
     assert np.median(err) < 0.05
+
+
+def test_exposure_fit_recovers_gain_and_offset_by_hand():
+    # b = 0.5 a + 10 exactly on a smooth ramp: the box means follow the same line
+    a = np.tile(np.linspace(40, 240, 100, dtype=np.float32), (80, 1))
+    b = 0.5 * a + 10
+    xy = np.stack(np.meshgrid(np.arange(10, 90, 7), np.arange(10, 70, 7)), -1).reshape(-1, 2).astype(np.float32)
+    gain, offset = exposure_fit(a, b, xy, xy)
+    assert gain == pytest.approx(0.5, abs=1e-3) and offset == pytest.approx(10, abs=0.2)
+    # a quarter of the matches wrong (b's brightness unrelated there): they fade out of the fit
+    wrong = xy.copy()
+    wrong[::4] = wrong[::4][:, ::-1] % 70
+    gain, offset = exposure_fit(a, b, xy, np.where(np.arange(len(xy))[:, None] % 4 == 0, wrong, xy))
+    assert gain == pytest.approx(0.5, abs=0.05)
+    # too few matches, or no plausible gain: left as it is
+    assert exposure_fit(a, b, xy[:5], xy[:5]) == (1.0, 0.0)
+    assert exposure_fit(a, np.zeros_like(a) + 7, xy, xy) == (1.0, 0.0)
+
+
+def test_refinement_survives_an_exposure_change(room_bundle):
+    # view b three times darker (auto-exposure): Lucas-Kanade alone loses most matches
+    grey = cv2.cvtColor(room_bundle.image(0), cv2.COLOR_RGB2GRAY)
+    shift = np.array([1.3, -0.6])
+    moved = cv2.warpAffine(
+        grey, np.array([[1, 0, shift[0]], [0, 1, shift[1]]]), grey.shape[::-1], flags=cv2.INTER_CUBIC
+    )
+    dark = np.clip(moved.astype(np.float32) * 0.33 + 3, 0, 255).astype(np.uint8)
+    corners = cv2.goodFeaturesToTrack(grey, 200, 0.01, 5).reshape(-1, 2).astype(np.float32)
+    corners = corners[(corners > 10).all(1) & (corners[:, 0] < 310) & (corners[:, 1] < 230)]
+    m = Matches(corners, np.round(corners + shift).astype(np.float32), np.ones(len(corners), np.float32))
+    fitted = refine_subpixel(grey, dark, m, 15, 4.0)
+    plain = refine_subpixel(grey, dark, m, 15, 4.0, match_exposure=False)
+    err = np.linalg.norm(fitted.xy_b - (fitted.xy_a + shift), axis=1)
+    assert len(err) > 0.8 * len(corners) and np.median(err) < 0.1
+    assert len(plain.certainty) < len(fitted.certainty)
 
 
 def test_guided_matching_keeps_to_the_epipolar_band():
