@@ -104,4 +104,3 @@ def _pair_depths(a, xy, other, obs, K, c2w, min_angle_deg) -> np.ndarray:
     tri = triangulate_midpoint(o_a, d_a, o_b[:, 0], d_b[:, 0], math.radians(min_angle_deg))
     cam = (tri.points - t(c2w[a][:3, 3])) @ t(c2w[a][:3, :3])
     return torch.where(tri.valid, cam[:, 2], torch.full_like(cam[:, 2], float("nan"))).numpy()
-

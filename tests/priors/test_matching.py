@@ -11,8 +11,8 @@ from sparis.priors.matching import (
     MatcherConfig,
     MatcherUnavailable,
     Matches,
-    guided_mutual_nn,
     exposure_fit,
+    guided_mutual_nn,
     make_matcher,
     refine_subpixel,
 )
@@ -77,7 +77,8 @@ def test_exposure_fit_recovers_gain_and_offset_by_hand():
     # b = 0.5 a + 10 exactly on a smooth ramp: the box means follow the same line
     a = np.tile(np.linspace(40, 240, 100, dtype=np.float32), (80, 1))
     b = 0.5 * a + 10
-    xy = np.stack(np.meshgrid(np.arange(10, 90, 7), np.arange(10, 70, 7)), -1).reshape(-1, 2).astype(np.float32)
+    grid = np.meshgrid(np.arange(10, 90, 7), np.arange(10, 70, 7))
+    xy = np.stack(grid, -1).reshape(-1, 2).astype(np.float32)
     gain, offset = exposure_fit(a, b, xy, xy)
     assert gain == pytest.approx(0.5, abs=1e-3) and offset == pytest.approx(10, abs=0.2)
     # a quarter of the matches wrong (b's brightness unrelated there): they fade out of the fit
