@@ -1,8 +1,9 @@
 """Multi-resolution hash-grid encoding (Instant-NGP) in pure PyTorch.
 
-Trilinear interpolation is written with differentiable tensor ops, so autograd gives the SDF gradient
-and its derivative (for the eikonal loss) without custom kernels. Coarse levels that fit the table are
-indexed densely; finer ones are hashed.
+Trilinear interpolation is written with differentiable tensor ops, so autograd can differentiate it
+twice; a lookup also returns its partial derivatives (``GridLookup``), from which the SDF field builds
+its input gradient as ordinary tensor ops, without custom kernels. Coarse levels that fit the table
+are indexed densely; finer ones are hashed.
 """
 
 from __future__ import annotations
@@ -69,20 +70,79 @@ class HashGrid(nn.Module):
         return idx.reshape(-1, 8) + self.offsets[level]
 
     def forward(self, points: torch.Tensor) -> torch.Tensor:
-        # One level at a time: measured faster on CPU than one gather over all levels (smaller tensors).
-        # The 8 corner weights are outer products of per-axis weights, not a prod() over corners: prod's
-        # backward (and its double backward, for the eikonal term) costs several times the forward.
-        x = ((points + self.bound) / (2 * self.bound)).clamp(0.0, 1.0)
-        out = []
-        for level, res in enumerate(self.resolutions):
-            if level >= self.active_levels:
-                out.append(x.new_zeros(len(x), self.config.features))
-                continue
-            pos = x * res
-            base = pos.floor().clamp(max=res - 1)
-            frac = pos - base  # (N, 3), differentiable in x
-            w = torch.stack([1 - frac, frac], -1)  # (N, 3, 2)
-            w = (w[:, 0, :, None, None] * w[:, 1, None, :, None] * w[:, 2, None, None, :]).reshape(-1, 8)
-            feats = self.table[self._index(base.long(), level)]  # (N, 8, F)
-            out.append(torch.bmm(w[:, None, :], feats)[:, 0])
-        return torch.cat(out, dim=-1)
+        return self.lookup(points)[0]
+
+    def lookup(self, points: torch.Tensor) -> tuple[torch.Tensor, GridLookup]:
+        """``(N, 3)`` points -> the encoding ``(N, levels * features)`` and what its input gradient
+        needs (:meth:`GridLookup.input_vjp`). Differentiable in the points and the table."""
+        # All active levels in one gather (index_select: several times faster on CPU than advanced
+        # indexing) and trilinear interpolation as three lerps, whose differences are the partial
+        # derivatives the input gradient reuses.
+        n, feat = len(points), self.config.features
+        raw = (points + self.bound) / (2 * self.bound)
+        x = raw.clamp(0.0, 1.0)
+        levels = max(0, min(self.active_levels, self.config.levels))
+        res = torch.tensor(self.resolutions[:levels], dtype=x.dtype, device=x.device)
+        pos = x[:, None, :] * res[None, :, None]  # (N, L, 3)
+        base = torch.minimum(pos.floor(), (res - 1)[None, :, None])
+        frac = pos - base
+        lo = base.long()
+        rows = torch.stack([self._index(lo[:, i], i) for i in range(levels)], 1) if levels else lo[:, :0]
+        rows = rows.reshape(n, levels, 8)  # (N, L, 8) table rows of each level's cell corners
+        c = _Gather.apply(self.table, rows).reshape(n, levels, 2, 2, 2, feat)  # corners (x, y, z)
+        fx, fy, fz = frac[..., 0, None], frac[..., 1, None, None], frac[..., 2, None, None, None]
+        dz = c[..., 1, :] - c[..., 0, :]  # (N, L, 2, 2, F): along z, per (x, y) corner
+        cz = c[..., 0, :] + fz * dz
+        dy = cz[:, :, :, 1] - cz[:, :, :, 0]  # (N, L, 2, F)
+        cy = cz[:, :, :, 0] + fy * dy
+        dx = cy[:, :, 1] - cy[:, :, 0]  # (N, L, F)
+        enc = (cy[:, :, 0] + fx * dx).reshape(n, levels * feat)
+        if levels < self.config.levels:  # finer levels output zeros until coarse-to-fine reaches them
+            enc = torch.cat([enc, enc.new_zeros(n, (self.config.levels - levels) * feat)], -1)
+        # clamp passes gradients on [0, 1] inclusive, and so does this mask
+        scale = ((raw >= 0) & (raw <= 1)).to(x.dtype) / (2 * self.bound)
+        return enc, GridLookup(frac, dx, dy, dz, res, scale)
+
+
+@dataclass
+class GridLookup:
+    """One lookup's trilinear partial derivatives, per point and level (``F`` features per level)."""
+
+    frac: torch.Tensor  #: (N, L, 3) position inside the cell, per axis in [0, 1]
+    dx: torch.Tensor  #: (N, L, F) d enc / d frac_x
+    dy: torch.Tensor  #: (N, L, 2, F) z-interpolated differences along y, per x corner
+    dz: torch.Tensor  #: (N, L, 2, 2, F) corner differences along z, per (x, y) corner
+    res: torch.Tensor  #: (L,) cells per side of each level
+    scale: torch.Tensor  #: (N, 3) d frac / d point per cell, 0 outside the box (the clamp)
+
+    def input_vjp(self, u: torch.Tensor) -> torch.Tensor:
+        """``u (N, levels * F)`` -> ``(N, 3)``: the gradient of ``sum(u * enc)`` w.r.t. the points, as
+        differentiable tensor ops (no double backward needed for the eikonal term)."""
+        n, levels, feat = self.dx.shape
+        u = u[:, : levels * feat].reshape(n, levels, feat)
+        fx, fy = self.frac[..., 0, None], self.frac[..., 1, None, None]
+        d_y = self.dy[:, :, 0] + fx * (self.dy[:, :, 1] - self.dy[:, :, 0])
+        dzy = self.dz[:, :, :, 0] + fy * (self.dz[:, :, :, 1] - self.dz[:, :, :, 0])  # (N, L, 2, F)
+        d_z = dzy[:, :, 0] + fx * (dzy[:, :, 1] - dzy[:, :, 0])
+        g = torch.stack([(self.dx * u).sum(-1), (d_y * u).sum(-1), (d_z * u).sum(-1)], -1)  # (N, L, 3)
+        return (g * self.res[None, :, None]).sum(1) * self.scale
+
+
+class _Gather(torch.autograd.Function):
+    """``table[rows]`` whose backward sums by ``bincount`` (float64, deterministic, about 3x faster on
+    CPU than the scatter that ``table[rows]``'s own backward runs)."""
+
+    @staticmethod
+    def forward(ctx, table: torch.Tensor, rows: torch.Tensor) -> torch.Tensor:
+        ctx.save_for_backward(rows)
+        ctx.table_rows = table.shape[0]
+        return table.index_select(0, rows.reshape(-1)).reshape(*rows.shape, table.shape[1])
+
+    @staticmethod
+    def backward(ctx, grad: torch.Tensor):
+        (rows,) = ctx.saved_tensors
+        flat, g = rows.reshape(-1), grad.reshape(-1, grad.shape[-1])
+        if torch.is_grad_enabled():  # a double backward through the table: keep it differentiable
+            return g.new_zeros(ctx.table_rows, g.shape[1]).index_add(0, flat, g), None
+        sums = [torch.bincount(flat, weights=g[:, k], minlength=ctx.table_rows) for k in range(g.shape[1])]
+        return torch.stack(sums, -1).to(grad.dtype), None

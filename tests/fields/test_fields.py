@@ -61,3 +61,59 @@ def test_hash_grid_hashed_rows_match_the_per_corner_formula():
             c = [int(lo[n, a]) + (i >> (2 - a) & 1) for a in range(3)]
             want = ((c[0] * primes[0]) ^ (c[1] * primes[1]) ^ (c[2] * primes[2])) % 64 + grid.offsets[1]
             assert rows[n, i] == want
+
+
+def _eikonal_style_loss(sdf, feats, grad):
+    return sdf.abs().mean() + feats.square().mean() + (grad.norm(dim=-1) - 1).square().mean()
+
+
+def test_explicit_sdf_gradient_matches_autograd_in_value_and_parameter_gradient():
+    # The fast path writes the chain rule out (MLP backward by hand, grid partials from the lookup);
+    # the reference is autograd's double backward. Points beyond the box (|x| > bound) check the clamp.
+    torch.manual_seed(0)
+    field = SDFField(FieldConfig(grid=GridConfig(levels=5, log2_table=10, max_resolution=64)), bound=2.0)
+    with torch.no_grad():
+        field.grid.table.normal_(0.0, 0.1)
+    x = (torch.rand(500, 3) * 2 - 1) * 2.3
+    for levels in (0, 2, 5):
+        field.grid.active_levels = levels
+        fast, ref = field.with_gradient(x.clone()), field.with_gradient_autograd(x.clone())
+        for a, b in zip(fast, ref, strict=True):
+            assert torch.allclose(a, b, atol=1e-5)
+        grads = []
+        for fn in (field.with_gradient, field.with_gradient_autograd):
+            field.zero_grad()
+            _eikonal_style_loss(*fn(x.clone())).backward()
+            grads.append([p.grad.clone() for p in field.parameters()])
+        for a, b in zip(*grads, strict=True):
+            assert torch.allclose(a, b, rtol=1e-4, atol=1e-7)
+    assert not field.with_gradient(x, create_graph=False)[2].requires_grad
+
+
+def test_grid_input_gradient_of_one_cell_by_hand():
+    # One dense level, 1 cell on [-1, 1]^3 (corners 0/1 per axis), table row 4i + 2j + k holds i + 10 j
+    # + 100 k + 1000 ijk: d enc / d frac = (1 + 1000 yz, 10 + 1000 xz, 100 + 1000 xy), and
+    # d frac / d x = 1/2 (two units across one cell).
+    grid = HashGrid(GridConfig(levels=1, features=1, log2_table=10, base_resolution=1, max_resolution=1), 1.0)
+    with torch.no_grad():
+        for i in range(2):
+            for j in range(2):
+                for k in range(2):
+                    grid.table[4 * i + 2 * j + k] = i + 10 * j + 100 * k + 1000 * i * j * k
+    p = torch.tensor([[0.0, 0.5, -0.5]])  # frac (0.5, 0.75, 0.25)
+    enc, lookup = grid.lookup(p)
+    assert torch.allclose(enc, torch.tensor([[0.5 + 7.5 + 25 + 1000 * 0.5 * 0.75 * 0.25]]))
+    g = lookup.input_vjp(torch.ones(1, 1))
+    want = torch.tensor([[1 + 1000 * 0.75 * 0.25, 10 + 1000 * 0.5 * 0.25, 100 + 1000 * 0.5 * 0.75]]) / 2
+    assert torch.allclose(g, want)
+    assert torch.equal(grid.lookup(torch.tensor([[1.5, 0.0, 0.0]]))[1].scale, torch.tensor([[0.0, 0.5, 0.5]]))
+
+
+def test_grid_table_gradient_sums_repeated_rows():
+    # The lookup's backward sums by bincount: every use of a row adds its weight.
+    grid = HashGrid(GridConfig(levels=1, features=2, log2_table=10, base_resolution=2, max_resolution=2), 1.0)
+    x = torch.zeros(3, 3)  # three points on the same corner (1, 1, 1) of the 3^3 grid: weight 1 there
+    grid(x).sum().backward()
+    row = 9 + 3 + 1
+    assert torch.allclose(grid.table.grad[row], torch.tensor([3.0, 3.0]))
+    assert float(grid.table.grad.abs().sum()) == 6.0
