@@ -74,7 +74,7 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # (measured on seed 7: F 0.801 -> 0.843, and cheaper: early iterations skip the fine levels); more
     # iterations did not help (1000: 0.836). Plane priors where normal maps exist (docs/reconstruction.md).
     # |SDF| at the prior points pins the zero crossing on them (seed 8, shared priors: F 0.837 without,
-    # 0.862 at 0.1, 0.892 at 1, 0.892 at 3). About 7.5 minutes of training on 2 cores.
+    # 0.862 at 0.1, 0.892 at 1, 0.892 at 3). About 5 minutes of training on 2 cores (docs/reconstruction.md).
     "fast": ReconstructionConfig(
         render=RenderConfig(coarse_samples=32, fine_samples=16),
         loss=LossConfig(plane=0.05, surface_sdf=1.0, plane_normal=0.05, stereo=0.05),
