@@ -97,7 +97,7 @@ class SDFField(nn.Module):
         On the hash grid the gradient is the chain rule written out as tensor ops (the MLP's backward
         by hand, the grid's trilinear partials from its lookup), so the eikonal and normal terms need
         one ordinary backward pass instead of a double backward: the same values as
-        :meth:`with_gradient_autograd` (tested), in about 0.6x the time on CPU."""
+        :meth:`with_gradient_autograd` (tested), in about two thirds of its time on CPU."""
         if self.grid is None:
             return self.with_gradient_autograd(x, create_graph)
         enc, lookup = self.grid.lookup(x)

@@ -69,7 +69,8 @@ def render_pixels(model, K, c2w, norm_from_world, pixels, image_id: int, chunk: 
     for s in range(0, len(pixels), chunk):
         o, d = camera_rays(K, c2w, pixels[s : s + chunk])
         ids = torch.full((len(o),), image_id, dtype=torch.long, device=o.device)
-        out = model.render(transform_points(norm_from_world, o), d, ids, perturb=False)
+        with torch.no_grad():  # the SDF's gradient (normals) is explicit: no autograd graph needed
+            out = model.render(transform_points(norm_from_world, o), d, ids, perturb=False)
         rgb.append(out["rgb"].detach().cpu().numpy())
         # ray distance (normalised) -> z-depth along the camera axis (world units)
         z.append((out["depth"].detach() / scale * (d @ c2w[:3, 2])).cpu().numpy())

@@ -86,9 +86,9 @@ def _vertex_colours(model, mesh: trimesh.Trimesh, device: torch.device) -> np.nd
     verts = np.asarray(mesh.vertices, dtype=np.float32)
     for s in range(0, len(verts), 32768):
         x = torch.as_tensor(verts[s : s + 32768], device=device)
-        _, feats, grad = model.sdf.with_gradient(x, create_graph=False)
-        n = torch.nn.functional.normalize(grad, dim=-1)
-        with torch.no_grad():
+        with torch.no_grad():  # the field's gradient is explicit: it needs no autograd graph
+            _, feats, grad = model.sdf.with_gradient(x, create_graph=False)
+            n = torch.nn.functional.normalize(grad, dim=-1)
             rgb = model.colour(feats, -n, n, torch.zeros(len(x), dtype=torch.long, device=device))
         out.append((rgb.clamp(0, 1) * 255).round().byte().cpu().numpy())
     rgb = np.concatenate(out) if out else np.zeros((0, 3), np.uint8)
