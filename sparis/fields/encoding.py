@@ -50,6 +50,8 @@ class HashGrid(nn.Module):
         self.active_levels = config.levels
         self.primes: torch.Tensor
         self.register_buffer("primes", torch.tensor(_PRIMES), persistent=False)
+        self.cells: torch.Tensor  #: (levels,) cells per side, on the table's device (no copy per lookup)
+        self.register_buffer("cells", torch.tensor(self.resolutions, dtype=torch.float32), persistent=False)
 
     @property
     def out_dim(self) -> int:
@@ -82,7 +84,7 @@ class HashGrid(nn.Module):
         raw = (points + self.bound) / (2 * self.bound)
         x = raw.clamp(0.0, 1.0)
         levels = max(0, min(self.active_levels, self.config.levels))
-        res = torch.tensor(self.resolutions[:levels], dtype=x.dtype, device=x.device)
+        res = self.cells[:levels].to(x.dtype)
         pos = x[:, None, :] * res[None, :, None]  # (N, L, 3)
         base = torch.minimum(pos.floor(), (res - 1)[None, :, None])
         frac = pos - base
