@@ -1,6 +1,8 @@
-"""Training speed: seconds per iteration of a profile's trainer on a toy room, and the SDF field's
-training-step cost alone (forward, input gradient and the backward of an eikonal-style loss), with
-the explicit input gradient the field uses and, side by side, autograd's double backward.
+"""Training speed: seconds per iteration of a profile's trainer on a toy room after its warm start,
+with the profile's sample culling and, side by side, without (every sample through the gradient
+pass); and the SDF field's training-step cost alone (forward, input gradient and the backward of an
+eikonal-style loss), with the explicit input gradient the field uses and, side by side, autograd's
+double backward.
 
     python -m benchmarks.training [--profile fast] [--seed 7] [--views 20] [--steps 30] [--runs 9]
 
@@ -14,11 +16,13 @@ import json
 import statistics
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import torch
 
 from benchmarks.common import machine, toy_bundle
+from sparis.engine.checkpoint import training_stage
 from sparis.engine.config import profile
 from sparis.engine.trainer import Trainer
 from sparis.fields.sdf import SDFField
@@ -75,26 +79,50 @@ def main(argv: list[str] | None = None) -> int:
             run_matches(bundle, PriorConfig())
             run_poses(bundle, PriorConfig())
             run_priors(bundle, PriorConfig())
-            trainer = Trainer(bundle, config)
-            # Each step runs the schedules of its iteration: timing steps at the first and at the last
-            # iteration shows the cost with the coarse-to-fine start's few grid levels and with all.
-            phases = {}
-            for name, at in (("first", 0), ("last", config.train.iterations - 1)):
-                times = []
-                for i in range(3 + args.steps):
-                    trainer.iteration = at
-                    start = time.perf_counter()
-                    trainer.step()
-                    if i >= 3:
-                        times.append(time.perf_counter() - start)
-                phases[name] = {
-                    "iteration": at,
-                    "grid_levels": trainer.model.sdf.grid.active_levels if trainer.model.sdf.grid else None,
-                    "step_s_median": round(statistics.median(times), 4),
-                }
-        out["trainer"] = {"seed": args.seed, "views": args.views, "steps": args.steps, **phases}
+            out["trainer"] = {"seed": args.seed, "views": args.views, "steps": args.steps}
+            # the profile's sample culling, and side by side every sample through the gradient pass
+            uncull = replace(config.render, cull_transmittance=0.0, cull_free_betas=0.0)
+            for name, cfg in (("profile", config), ("no_culling", replace(config, render=uncull))):
+                out["trainer"][name] = trainer_phases(bundle, cfg, args.steps)
     print(json.dumps(out, indent=1))
     return 0
+
+
+def trainer_phases(bundle, config, steps: int) -> dict:
+    """Median seconds of a trainer step after the warm start, at the first and at the last iteration
+    (coarse-to-fine: few grid levels, then all), and the samples its gradient pass evaluated."""
+    trainer = Trainer(bundle, config)
+    with training_stage(bundle, config, "cpu") as record:
+        if config.warm_start.iterations > 0:
+            trainer.warm_start(record)
+    evaluated: list[int] = []
+    gradient = trainer.model.sdf.with_gradient
+
+    def counting(x, *args, **kwargs):
+        evaluated.append(len(x))
+        return gradient(x, *args, **kwargs)
+
+    trainer.model.sdf.with_gradient = counting  # type: ignore[method-assign]
+    phases = {}
+    state = trainer.state()
+    for name, at in (("first", 0), ("last", config.train.iterations - 1)):
+        trainer.load(state)  # both phases from the warm-started model
+        times = []
+        evaluated.clear()
+        for i in range(3 + steps):
+            trainer.iteration = at
+            start = time.perf_counter()
+            trainer.step()
+            if i >= 3:
+                times.append(time.perf_counter() - start)
+        phases[name] = {
+            "iteration": at,
+            "grid_levels": trainer.model.sdf.grid.active_levels if trainer.model.sdf.grid else None,
+            "step_s_median": round(statistics.median(times), 4),
+            # the render's gradient pass (every other call: the eikonal points are the rest)
+            "samples_median": int(statistics.median(evaluated[::2])),
+        }
+    return phases
 
 
 if __name__ == "__main__":

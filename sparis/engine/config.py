@@ -76,7 +76,9 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # |SDF| at the prior points pins the zero crossing on them (seed 8, shared priors: F 0.837 without,
     # 0.862 at 0.1, 0.892 at 1, 0.892 at 3). About 5 minutes of training on 2 cores (docs/reconstruction.md).
     "fast": ReconstructionConfig(
-        render=RenderConfig(coarse_samples=32, fine_samples=16),
+        # the gradient pass skips samples behind the first surface and deep in free space: they add
+        # nothing to the render (realistic seed 9: F 0.766 -> 0.769, training 834 -> 451 s on 2 slow cores)
+        render=RenderConfig(coarse_samples=32, fine_samples=16, cull_transmittance=1e-4, cull_free_betas=10),
         loss=LossConfig(plane=0.05, surface_sdf=1.0, plane_normal=0.05, stereo=0.05),
         train=TrainConfig(
             iterations=700,

@@ -219,7 +219,8 @@ class Trainer:
             )
         record.save(self.state(), self.iteration, self.history)
 
-    def _warm_start(self, record: TrainingRecord) -> None:
+    def warm_start(self, record: TrainingRecord) -> None:
+        """Fit the SDF to the priors (the warm start) and record it in the training stage."""
         began = time.perf_counter()
         cfg = self.config.warm_start
         targets = fit_targets(
@@ -264,7 +265,7 @@ class Trainer:
                 self.load(blob)
                 self.history = record.history
             elif self.config.warm_start.iterations > 0 and self.priors:
-                self._warm_start(record)
+                self.warm_start(record)
             start, first = time.perf_counter(), self.iteration
             last: dict[str, float] = {}
             while self.iteration < cfg.iterations:

@@ -24,6 +24,13 @@ class RenderConfig:
     bound: float = 2.0  #: the scene cube's half-size (matches the priors' scene_bound)
     beta_init: float = 0.1  #: VolSDF beta at start
     beta_min: float = 1e-4  #: floor of beta
+    #: skip the samples behind where the coarse pass's transmittance falls below this (two coarse
+    #: intervals on): they add nothing to a ray's colour, depth or normal, and cost the gradient pass
+    #: most of its work on rays that cross a wall early (0: every sample)
+    cull_transmittance: float = 0.0
+    #: skip the coarse samples whose SDF (coarse pass) exceeds this many betas: deep in free space their
+    #: density and its gradient are below exp(-this) of a surface's (0: keep them)
+    cull_free_betas: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -117,6 +124,7 @@ class SurfaceModel(nn.Module):
         near = torch.maximum(near, torch.full_like(near, cfg.near))
         far = torch.maximum(far, near + 1e-3)
         t = stratified(near, far, cfg.coarse_samples, perturb)
+        skip = None
         if cfg.fine_samples > 0:
             with torch.no_grad():
                 pts = origins[:, None] + t[..., None] * dirs[:, None]
@@ -124,20 +132,76 @@ class SurfaceModel(nn.Module):
                 w = composite_weights(laplace_density(sdf, self.beta), t, far)
                 mids = torch.cat([near[:, None], (t[:, 1:] + t[:, :-1]) / 2, far[:, None]], -1)
                 extra = sample_pdf(mids, w, cfg.fine_samples, perturb)
-            t, _ = torch.sort(torch.cat([t, extra], -1), -1)
+                coarse_t = t
+                t, order = torch.sort(torch.cat([coarse_t, extra], -1), -1)
+                if cfg.cull_transmittance > 0 or cfg.cull_free_betas > 0:
+                    skip = skipped_samples(coarse_t, sdf, w, far, t, order, self.beta, cfg)
         R, S = t.shape
         pts = (origins[:, None] + t[..., None] * dirs[:, None]).reshape(-1, 3)
-        sdf, feats, grad = self.sdf.with_gradient(pts, create_graph=self.training)
-        normals = torch.nn.functional.normalize(grad, dim=-1)
         view = dirs[:, None].expand(R, S, 3).reshape(-1, 3)
         ids = image_ids[:, None].expand(R, S).reshape(-1)
-        rgb = self.colour(feats, view, normals, ids).reshape(R, S, 3)
-        weights = composite_weights(laplace_density(sdf.reshape(R, S), self.beta), t, far)
+        if skip is None:
+            sdf, feats, grad = self.sdf.with_gradient(pts, create_graph=self.training)
+            normals = torch.nn.functional.normalize(grad, dim=-1)
+            rgb = self.colour(feats, view, normals, ids).reshape(R, S, 3)
+            density = laplace_density(sdf.reshape(R, S), self.beta)
+            normals = normals.reshape(R, S, 3)
+        else:
+            # only the kept samples are evaluated; the skipped ones get no density, colour or normal
+            keep = (~skip).reshape(-1).nonzero().squeeze(1)
+            sdf, feats, grad = self.sdf.with_gradient(pts[keep], create_graph=self.training)
+            n_keep = torch.nn.functional.normalize(grad, dim=-1)
+            c_keep = self.colour(feats, view[keep], n_keep, ids[keep])
+            density = _scatter(laplace_density(sdf, self.beta), keep, (R * S,)).reshape(R, S)
+            rgb = _scatter(c_keep, keep, (R * S, 3)).reshape(R, S, 3)
+            normals = _scatter(n_keep, keep, (R * S, 3)).reshape(R, S, 3)
+        weights = composite_weights(density, t, far)
         opacity = weights.sum(-1)
         return {
             "rgb": (weights[..., None] * rgb).sum(1),
             "depth": (weights * t).sum(-1) / opacity.clamp(min=1e-6),
-            "normal": (weights[..., None] * normals.reshape(R, S, 3)).sum(1),
+            "normal": (weights[..., None] * normals).sum(1),
             "opacity": opacity,
             "grad": grad,
         }
+
+
+def transmittance_cut(t: torch.Tensor, weights: torch.Tensor, far: torch.Tensor, eps: float) -> torch.Tensor:
+    """``(R,)`` ray distance past which a ray's transmittance is below ``eps``, from the coarse pass's
+    ``(R, S)`` samples ``t`` and weights, two sample intervals on (the coarse samples see a surface only
+    roughly); ``far`` ``(R,)`` where it never falls that low or the margin runs past the last sample."""
+    after = 1 - weights.cumsum(-1)  # transmittance after each sample: T_(i+1) = T_i - w_i
+    below = after < eps
+    beyond = below.to(torch.uint8).argmax(-1) + 2
+    S = t.shape[1]
+    at = t.gather(1, beyond.clamp(max=S - 1)[:, None]).squeeze(1)
+    return torch.where(below.any(-1) & (beyond < S), at, far)
+
+
+def skipped_samples(
+    coarse_t: torch.Tensor,
+    coarse_sdf: torch.Tensor,
+    weights: torch.Tensor,
+    far: torch.Tensor,
+    t: torch.Tensor,
+    order: torch.Tensor,
+    beta: torch.Tensor,
+    config: RenderConfig,
+) -> torch.Tensor:
+    """``(R, S)`` which of the sorted samples ``t`` (coarse then fine, sorted by ``order``) the gradient
+    pass can skip: those past :func:`transmittance_cut` (``config.cull_transmittance``) and the coarse
+    ones whose SDF exceeds ``config.cull_free_betas`` betas. ``coarse_t``, ``coarse_sdf``, ``weights``:
+    ``(R, Sc)`` from the coarse pass; ``far`` ``(R,)``."""
+    skip = torch.zeros_like(t, dtype=torch.bool)
+    if config.cull_transmittance > 0:
+        skip |= t > transmittance_cut(coarse_t, weights, far, config.cull_transmittance)[:, None]
+    if config.cull_free_betas > 0:
+        free = coarse_sdf > config.cull_free_betas * beta
+        fine = torch.zeros(t.shape[0], t.shape[1] - coarse_t.shape[1], dtype=torch.bool, device=t.device)
+        skip |= torch.cat([free, fine], -1).gather(1, order)
+    return skip
+
+
+def _scatter(values: torch.Tensor, index: torch.Tensor, shape: tuple[int, ...]) -> torch.Tensor:
+    """``values`` ``(K, ...)`` at rows ``index`` ``(K,)`` of zeros ``shape``, differentiable."""
+    return values.new_zeros(shape).index_put((index,), values)
