@@ -3,7 +3,7 @@
 submits it -> progress per stage -> mesh and metrics printed -> the server is stopped.
 
 The ``fast`` profile with 400 rendering iterations (after its warm start) keeps the whole demo well
-under 10 minutes on 2 CPU cores (the profile's own 700 take about 10 minutes of training alone).
+under 10 minutes on 2 CPU cores (the profile's own 1000 take about 4-8 minutes of training alone).
 Writes ``out/demo/room`` (the dataset), ``out/demo/server`` (the service's data folder) and
 ``out/demo/mesh.ply``.
 """

@@ -77,11 +77,13 @@ PROFILES: dict[str, ReconstructionConfig] = {
     # 0.862 at 0.1, 0.892 at 1, 0.892 at 3). About 5 minutes of training on 2 cores (docs/reconstruction.md).
     "fast": ReconstructionConfig(
         # the gradient pass skips samples behind the first surface and deep in free space: they add
-        # nothing to the render (realistic seed 9: F 0.766 -> 0.769, training 834 -> 451 s on 2 slow cores)
+        # nothing to the render (realistic seed 9: F 0.766 -> 0.769, training 834 -> 451 s on 2 slow
+        # cores); that pays for 1000 iterations instead of 700 (the realistic rooms are still learning:
+        # seed 8 0.793 -> 0.818, seed 7 0.864 -> 0.858, docs/reconstruction.md stop 35)
         render=RenderConfig(coarse_samples=32, fine_samples=16, cull_transmittance=1e-4, cull_free_betas=10),
         loss=LossConfig(plane=0.05, surface_sdf=1.0, plane_normal=0.05, stereo=0.05),
         train=TrainConfig(
-            iterations=700,
+            iterations=1000,
             rays=384,
             prior_rays=96,
             plane_rays=96,
