@@ -140,21 +140,14 @@ class SurfaceModel(nn.Module):
         pts = (origins[:, None] + t[..., None] * dirs[:, None]).reshape(-1, 3)
         view = dirs[:, None].expand(R, S, 3).reshape(-1, 3)
         ids = image_ids[:, None].expand(R, S).reshape(-1)
-        if skip is None:
-            sdf, feats, grad = self.sdf.with_gradient(pts, create_graph=self.training)
-            normals = torch.nn.functional.normalize(grad, dim=-1)
-            rgb = self.colour(feats, view, normals, ids).reshape(R, S, 3)
-            density = laplace_density(sdf.reshape(R, S), self.beta)
-            normals = normals.reshape(R, S, 3)
-        else:
-            # only the kept samples are evaluated; the skipped ones get no density, colour or normal
-            keep = (~skip).reshape(-1).nonzero().squeeze(1)
-            sdf, feats, grad = self.sdf.with_gradient(pts[keep], create_graph=self.training)
-            n_keep = torch.nn.functional.normalize(grad, dim=-1)
-            c_keep = self.colour(feats, view[keep], n_keep, ids[keep])
-            density = _scatter(laplace_density(sdf, self.beta), keep, (R * S,)).reshape(R, S)
-            rgb = _scatter(c_keep, keep, (R * S, 3)).reshape(R, S, 3)
-            normals = _scatter(n_keep, keep, (R * S, 3)).reshape(R, S, 3)
+        # only the kept samples are evaluated; the skipped ones get no density, colour or normal
+        keep = None if skip is None else (~skip).reshape(-1).nonzero().squeeze(1)
+        sdf, feats, grad = self.sdf.with_gradient(_pick(pts, keep), create_graph=self.training)
+        unit = torch.nn.functional.normalize(grad, dim=-1)
+        colour = self.colour(feats, _pick(view, keep), unit, _pick(ids, keep))
+        density = _spread(laplace_density(sdf, self.beta), keep, R * S).reshape(R, S)
+        rgb = _spread(colour, keep, R * S).reshape(R, S, 3)
+        normals = _spread(unit, keep, R * S).reshape(R, S, 3)
         weights = composite_weights(density, t, far)
         opacity = weights.sum(-1)
         return {
@@ -202,6 +195,14 @@ def skipped_samples(
     return skip
 
 
-def _scatter(values: torch.Tensor, index: torch.Tensor, shape: tuple[int, ...]) -> torch.Tensor:
-    """``values`` ``(K, ...)`` at rows ``index`` ``(K,)`` of zeros ``shape``, differentiable."""
-    return values.new_zeros(shape).index_put((index,), values)
+def _pick(values: torch.Tensor, keep: torch.Tensor | None) -> torch.Tensor:
+    """The rows ``keep`` ``(K,)`` of ``values`` (all of them when None)."""
+    return values if keep is None else values[keep]
+
+
+def _spread(values: torch.Tensor, keep: torch.Tensor | None, rows: int) -> torch.Tensor:
+    """``values`` ``(K, ...)`` back at rows ``keep`` of ``rows`` zero rows, differentiable (as they are
+    when None)."""
+    if keep is None:
+        return values
+    return values.new_zeros((rows, *values.shape[1:])).index_put((keep,), values)
