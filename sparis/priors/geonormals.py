@@ -17,7 +17,14 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from scipy.spatial import cKDTree
 
-from sparis.priors.planes import PlaneConfig, _camera_rays, cell_centres, cell_grid, plane_regions
+from sparis.priors.planes import (
+    PlaneConfig,
+    _camera_rays,
+    cell_centres,
+    cell_grid,
+    plane_regions,
+    textured_cells,
+)
 from sparis.priors.scene_planes import ScenePlaneConfig
 
 DEFAULT_PLANES = PlaneConfig()
@@ -180,7 +187,7 @@ def geometry_normals(
     colour, cell_n = cell_grid(image, flat, s)
     if config.max_colour is not None:
         planes = replace(planes, max_colour=config.max_colour)
-    labels = plane_regions(colour, cell_n, planes)
+    labels = plane_regions(colour, cell_n, planes, textured_cells(image, planes))
     h, w = labels.shape
     cu = np.clip((pixel[:, 0] // s).astype(int), 0, w - 1)
     cv = np.clip((pixel[:, 1] // s).astype(int), 0, h - 1)

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 import torch
+from scipy.ndimage import median_filter
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
@@ -46,6 +47,14 @@ class PlaneConfig:
     propagate: bool = True  #: carry planes into other views' regions that see the same plane
     min_overlap_cells: int = 10  #: ... when this many of the region's cells land on the plane there
     max_colour_views: float = 0.1  #: ... and the two regions' mean colours differ by less
+    #: plain and textured cells never join one region (None: off): a cell is textured when the standard
+    #: deviation of its grey levels (0-1, the median over its 3 x 3 cells) exceeds this, or
+    #: ``texture_noise`` times the image's 10th percentile of it (its noise, which on real cameras may
+    #: exceed this floor). A dark textured floor's mean colour runs into a dark plain wall's: on
+    #: realistic seed 9 the floor's region, and its plane, rose 5-6 cells up two walls, 40-50 cm behind
+    #: them (floor cells' deviation 3.5-27 / 255, plain walls' 0.5-2.1 / 255, 5th to 95th percentile)
+    texture_std: float | None = 3 / 255
+    texture_noise: float = 2.0  #: see texture_std
 
 
 @dataclass
@@ -103,8 +112,27 @@ def cell_grid(image: np.ndarray, normals: np.ndarray, stride: int) -> tuple[np.n
     return colour, np.where(norm > 0.5, n / np.maximum(norm, 1e-9), 0.0)
 
 
-def plane_regions(colour: np.ndarray, normals: np.ndarray, config: PlaneConfig) -> np.ndarray:
-    """Label ``(h, w)`` cells: 4-connected cells with agreeing normals and colours share a label; cells
+def textured_cells(image: np.ndarray, config: PlaneConfig) -> np.ndarray | None:
+    """``(h, w)`` bool: which ``stride`` x ``stride`` cells of an ``(H, W, 3)`` image (0-255 or 0-1) are
+    textured (``config.texture_std``, None when that is off)."""
+    if config.texture_std is None:
+        return None
+    s = config.stride
+    h, w = image.shape[0] // s, image.shape[1] // s
+    grey = image[: h * s, : w * s].astype(np.float64).mean(-1) / (255.0 if image.dtype == np.uint8 else 1.0)
+    std = grey.reshape(h, s, w, s).std(axis=(1, 3))
+    # the median of each cell's 3 x 3 neighbourhood: a mottled wall's cells straddle any threshold one by
+    # one, and the classes, salt and pepper, would break it into specks; the median keeps edges
+    std = median_filter(std, size=3, mode="nearest")
+    noise = float(np.percentile(std, 10)) if std.size else 0.0
+    return std > max(config.texture_std, config.texture_noise * noise)
+
+
+def plane_regions(
+    colour: np.ndarray, normals: np.ndarray, config: PlaneConfig, textured: np.ndarray | None = None
+) -> np.ndarray:
+    """Label ``(h, w)`` cells: 4-connected cells with agreeing normals and colours (and, given
+    ``textured (h, w)`` from :func:`textured_cells`, both textured or both plain) share a label; cells
     in regions smaller than ``min_cells`` (and cells without a normal) get -1."""
     h, w = colour.shape[:2]
     ids = np.arange(h * w).reshape(h, w)
@@ -118,6 +146,8 @@ def plane_regions(colour: np.ndarray, normals: np.ndarray, config: PlaneConfig) 
         same = (normals[a] * normals[b]).sum(-1) > cos_min
         same &= np.abs(colour[a] - colour[b]).mean(-1) < config.max_colour
         same &= valid[a] & valid[b]
+        if textured is not None:
+            same &= textured[a] == textured[b]
         rows.append(ids[a][same])
         cols.append(ids[b][same])
     r, c = np.concatenate(rows), np.concatenate(cols)
@@ -158,7 +188,7 @@ def plane_priors(
     """
     s = config.stride
     colour, cell_n = cell_grid(image, normals, s)
-    labels = plane_regions(colour, cell_n, config)
+    labels = plane_regions(colour, cell_n, config, textured_cells(image, config))
     h, w = labels.shape
     empty = PlanePriors.empty()
     if len(depth) == 0 or (labels < 0).all():
@@ -385,12 +415,14 @@ def propagate_planes(
         if colour_regions is not None:
             cell_n = np.zeros_like(cell_n)
             cell_n[..., 2] = 1.0
-            labels = plane_regions(colour, cell_n, replace(config, max_colour=colour_regions))
+            labels = plane_regions(
+                colour, cell_n, replace(config, max_colour=colour_regions), textured_cells(images[t], config)
+            )
             h, w = labels.shape
             if t in maps:  # cells with a plane of t's own keep it; labels past t's own ones
                 labels = np.where((labels >= 0) & (maps[t] < 0), labels + h * w, -1)
         else:
-            labels = plane_regions(colour, cell_n, config)
+            labels = plane_regions(colour, cell_n, config, textured_cells(images[t], config))
         h, w = labels.shape
         centres = cell_centres(h, w, s)
         rays = _camera_rays(K[t], centres)

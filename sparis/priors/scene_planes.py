@@ -29,6 +29,7 @@ from sparis.priors.planes import (
     merge_planes,
     plane_regions,
     seen_depth,
+    textured_cells,
 )
 from sparis.priors.walls import WallConfig, floor_cells, floor_plane, paint_walls
 
@@ -120,15 +121,23 @@ def visible_points(
     return idx[keep], uv[keep], z[idx][keep]
 
 
-def colour_regions(image: np.ndarray, stride: int, max_colour: float, min_cells: int) -> np.ndarray:
+def colour_regions(
+    image: np.ndarray, stride: int, max_colour: float, min_cells: int, texture: PlaneConfig | None = None
+) -> np.ndarray:
     """``(h, w)`` labels of 4-connected grid cells of similar mean colour (-1: regions under
-    ``min_cells``), as :func:`~sparis.priors.planes.plane_regions` grows them with one normal."""
+    ``min_cells``), as :func:`~sparis.priors.planes.plane_regions` grows them with one normal; plain
+    and textured cells apart as ``texture``'s fields say (None: not apart)."""
     flat = np.zeros_like(image, dtype=np.float32)
     flat[..., 2] = 1.0
     colour, cell_n = cell_grid(image, flat, stride)
-    return plane_regions(
-        colour, cell_n, PlaneConfig(stride=stride, max_colour=max_colour, min_cells=min_cells)
+    config = PlaneConfig(
+        stride=stride,
+        max_colour=max_colour,
+        min_cells=min_cells,
+        texture_std=texture.texture_std if texture else None,
+        texture_noise=texture.texture_noise if texture else PlaneConfig.texture_noise,
     )
+    return plane_regions(colour, cell_n, config, textured_cells(image, config))
 
 
 def find_scene_planes(
@@ -414,7 +423,9 @@ def add_scene_planes(
         new = paint_scene_planes(*args, shape, s, config, taken)
         labels = None
         if config.region_colour is not None and images is not None:
-            labels = colour_regions(images[p.view], s, config.region_colour, config.region_min_cells)
+            labels = colour_regions(
+                images[p.view], s, config.region_colour, config.region_min_cells, plane_config
+            )
             new = merge_planes(new, paint_regions(*args, labels, s, config, taken | _cells(new, h, w, s)))
         if config.extent_margin_m is not None and len(new.depth):
             new = new.subset(within_extents(new, K[p.view], c2w[p.view], extents, directions, h * w))
@@ -423,7 +434,16 @@ def add_scene_planes(
             on_floor = floor_cells(mine, K[p.view], c2w[p.view], floor, shape, s, config.walls)
             taken_now = taken | _cells(new, h, w, s)
             walls = paint_walls(
-                labels, on_floor, taken_now, K[p.view], c2w[p.view], floor, directions, s, config.walls
+                labels,
+                on_floor,
+                taken_now,
+                K[p.view],
+                c2w[p.view],
+                floor,
+                directions,
+                s,
+                config.walls,
+                images[p.view],
             )
             new = merge_planes(new, walls)
         if len(new.depth):

@@ -76,6 +76,37 @@ def floor_cells(
     return _cell_map(pl.subset(on), h, w, stride) >= 0
 
 
+def floor_line_rows(image: np.ndarray, rows: np.ndarray, cols: np.ndarray, stride: int) -> np.ndarray:
+    """Where a wall meets the floor, to the pixel: ``(E,)`` image rows (the edge between two pixel rows,
+    in pixel coordinates) of the wall-to-floor step in the two cells ``(rows, cols)`` (the wall's, each
+    ``(E,)``) and ``(rows + 1, cols)`` (the floor's below) of an ``(H, W, 3)`` image.
+
+    The cells' bottom edge is up to a cell above the floor line (the cell the line crosses is
+    textured, so the floor's), which puts the wall up to a cell's ray behind (realistic seed 9: a median
+    0.1-5.8 cm per view; the cell centre below: 0.5-7.7 cm in front). Each pixel row of the two cells
+    gets its mean colour and roughness (mean absolute horizontal grey difference); the step is the row
+    split with the least squared deviation from the two halves' means, each feature scaled by its spread
+    over the two cells."""
+    img = image.astype(np.float64) / (255.0 if image.dtype == np.uint8 else 1.0)
+    grey = img.mean(-1)
+    rough = np.zeros_like(grey)
+    rough[:, :-1] = np.abs(np.diff(grey, axis=1))
+    n = 2 * stride
+    y = rows[:, None] * stride + np.arange(n)  # (E, 2s) pixel rows
+    x = cols[:, None] * stride + np.arange(stride)  # (E, s) pixel columns
+    colour = img[y[:, :, None], x[:, None, :]].mean(2)  # (E, 2s, 3)
+    feats = np.concatenate([colour, rough[y[:, :, None], x[:, None, :]].mean(2)[..., None]], -1)
+    feats = (feats - feats.mean(1, keepdims=True)) / (feats.std(1, keepdims=True) + 1e-6)
+    # squared deviation of every split k (rows [0, k) and [k, 2s)) from the two halves' means
+    csum, csq = np.cumsum(feats, 1), np.cumsum(feats**2, 1)
+    k = np.arange(1, n)
+    top = csq[:, k - 1] - csum[:, k - 1] ** 2 / k[:, None]
+    rest_sum, rest_sq = csum[:, -1:] - csum[:, k - 1], csq[:, -1:] - csq[:, k - 1]
+    bottom = rest_sq - rest_sum**2 / (n - k)[:, None]
+    best = np.argmin((top + bottom).sum(-1), 1) + 1
+    return rows * stride + best - 0.5
+
+
 def paint_walls(
     labels: np.ndarray,
     on_floor: np.ndarray,
@@ -86,6 +117,7 @@ def paint_walls(
     directions: np.ndarray,
     stride: int,
     config: WallConfig,
+    image: np.ndarray | None = None,
 ) -> PlanePriors:
     """One view's wall priors.
 
@@ -93,7 +125,8 @@ def paint_walls(
         labels: ``(h, w)`` colour regions of its grid cells (-1: none); on_floor: ``(h, w)`` its floor
         cells (:func:`floor_cells`); taken: ``(h, w)`` cells that hold plane priors already; K ``(3,
         3)``, c2w ``(4, 4)``; floor ``(4,)`` from :func:`floor_plane`; directions ``(D, 3)`` the scene's
-        main directions, world frame; stride: the grid cell in pixels.
+        main directions, world frame; stride: the grid cell in pixels; image: ``(H, W, 3)`` its colours,
+        which place the floor line to the pixel (:func:`floor_line_rows`; None: the cells' edge).
     Returns:
         one depth per painted cell centre, region ``WALL_LABEL + region``.
     """
@@ -113,7 +146,12 @@ def paint_walls(
         if edge.sum() < config.min_contacts:
             continue
         # the contact points: the rays through the cells' bottom edges meet the floor
-        pixel = np.stack([cols[edge] * stride + (stride - 1) / 2, (rows[edge] + 1) * stride - 0.5], -1)
+        line = (
+            (rows[edge] + 1) * stride - 0.5
+            if image is None
+            else floor_line_rows(image, rows[edge], cols[edge], stride)
+        )
+        pixel = np.stack([cols[edge] * stride + (stride - 1) / 2, line], -1)
         rays = _camera_rays(K, pixel) @ rot.T
         denom = rays @ floor[:3]
         t = (floor[3] - origin @ floor[:3]) / np.where(np.abs(denom) > 1e-9, denom, 1e-9)

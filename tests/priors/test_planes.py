@@ -12,6 +12,7 @@ from sparis.priors.planes import (
     plane_priors,
     plane_regions,
     propagate_planes,
+    textured_cells,
 )
 
 H, W = 64, 96
@@ -105,6 +106,33 @@ def test_colour_edge_splits_regions_and_only_the_supported_one_grows():
         (x, y) for x in range(4, 48, 8) for y in range(4, 64, 8) if (x - 44) ** 2 + (y - 20) ** 2 < 20**2
     ]
     assert (H // 8) * (W // 16) - len(nearest_bad) <= len(out.depth) < (H // 8) * (W // 16)
+
+
+def test_plain_and_textured_cells_of_one_mean_colour_are_apart():
+    # a plain grey wall above a floor whose pixels alternate 0.3 / 0.7 (a mean of 0.5 too, std 0.2)
+    image, normals = _maps([0, 0, -1], colour=0.5)
+    floor = np.indices((H // 2, W)).sum(0) % 2 == 0
+    image[H // 2 :] = np.where(floor[..., None], 0.3, 0.7)
+    textured = textured_cells(image, CFG)
+    assert textured.shape == (H // 8, W // 8)
+    assert textured[H // 16 :].all() and not textured[: H // 16].any()
+    labels = plane_regions(*cell_grid(image, normals, 8), CFG, textured)
+    assert labels[0, 0] >= 0 and labels[-1, 0] >= 0 and labels[0, 0] != labels[-1, 0]
+    assert len(np.unique(labels)) == 2
+    # without the texture test the two are one region
+    assert len(np.unique(plane_regions(*cell_grid(image, normals, 8), CFG))) == 1
+    assert textured_cells(image, PlaneConfig(texture_std=None)) is None
+
+
+def test_the_texture_threshold_rises_with_the_images_noise():
+    # noise of std 0.02 everywhere (above the 3 / 255 floor): the plain half stays plain at twice it
+    rng = np.random.default_rng(0)
+    image, _ = _maps([0, 0, -1], colour=0.5)
+    image += rng.normal(0, 0.02, image.shape[:2])[..., None].astype(np.float32)
+    image[H // 2 :, ::2] += 0.3  # columns of a stripe texture: std about 0.15
+    textured = textured_cells(image, CFG)
+    assert textured[H // 16 :].all() and not textured[: H // 16].any()
+    assert textured_cells(image, PlaneConfig(stride=8, texture_noise=0.0))[: H // 16].all()
 
 
 def test_cells_nearest_an_off_plane_prior_are_left_out():

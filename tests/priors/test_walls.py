@@ -7,7 +7,7 @@ the floor at pixel row 32 + 50 * 1.41 / 3 = 55.5: exactly the edge between cell 
 
 import numpy as np
 
-from sparis.priors.walls import WALL_LABEL, WallConfig, floor_plane, paint_walls
+from sparis.priors.walls import WALL_LABEL, WallConfig, floor_line_rows, floor_plane, paint_walls
 
 K = np.array([[50.0, 0, 48], [0, 50.0, 32], [0, 0, 1]])
 C2W = np.eye(4)
@@ -62,3 +62,36 @@ def test_floor_cells_are_the_cells_of_plane_priors_on_the_floor():
     pl = PlanePriors(pixel, depth, np.ones(2, np.float32), np.zeros(2, np.int64), 1)
     cells = floor_cells(pl, K, C2W, FLOOR, (64, 96), 8, WallConfig())
     assert cells.shape == (8, 12) and cells.sum() == 1 and cells[7, 2]
+
+
+def _wall_over_floor(line: int) -> np.ndarray:
+    """A 64 x 96 image: plain grey above pixel row ``line``, a checkered floor of the same mean below."""
+    image = np.full((64, 96, 3), 0.5)
+    checker = np.indices((64 - line, 96)).sum(0) % 2 == 0
+    image[line:] = np.where(checker[..., None], 0.2, 0.8)
+    return image
+
+
+def test_the_floor_line_is_found_to_the_pixel_inside_the_cells():
+    rows, cols = np.array([6, 6, 6]), np.array([0, 5, 11])
+    # the floor starts at pixel row 60, inside cell row 7 (rows 56-63): the line is the edge 59.5
+    np.testing.assert_allclose(floor_line_rows(_wall_over_floor(60), rows, cols, 8), 59.5)
+    # ... at row 52, inside the wall's own cell row 6 (rows 48-55)
+    np.testing.assert_allclose(floor_line_rows(_wall_over_floor(52), rows, cols, 8), 51.5)
+    # uint8 images (0-255) give the same rows
+    image = (_wall_over_floor(58) * 255).astype(np.uint8)
+    np.testing.assert_allclose(floor_line_rows(image, rows, cols, 8), 57.5)
+
+
+def test_the_wall_stands_on_the_floor_line_the_image_shows_not_on_the_cells_edge():
+    # the wall at y = 50 * 1.41 / (59.5 - 32) = 2.564 m meets the floor at the edge between pixel rows
+    # 59 and 60, half-way down cell row 7, which the floor's region holds (its cell is textured)
+    labels = np.zeros((8, 12), np.int64)
+    labels[7] = 1
+    on_floor = np.zeros((8, 12), bool)
+    on_floor[7] = True
+    args = (labels, on_floor, on_floor.copy(), K, C2W, FLOOR, np.eye(3), 8, WallConfig())
+    np.testing.assert_allclose(paint_walls(*args).depth, 3.0, rtol=1e-9)  # the cells' edge 55.5
+    out = paint_walls(*args, _wall_over_floor(60))
+    assert len(out.depth) == 7 * 12
+    np.testing.assert_allclose(out.depth, 50 * 1.41 / (59.5 - 32), rtol=1e-6)  # float32 depths
