@@ -104,6 +104,7 @@ def floor_line_rows(image: np.ndarray, rows: np.ndarray, cols: np.ndarray, strid
     rest_sum, rest_sq = csum[:, -1:] - csum[:, k - 1], csq[:, -1:] - csq[:, k - 1]
     bottom = rest_sq - rest_sum**2 / (n - k)[:, None]
     best = np.argmin((top + bottom).sum(-1), 1) + 1
+    best[(feats == 0).all((1, 2))] = stride  # two cells of one flat colour show no line: their edge
     return rows * stride + best - 0.5
 
 

@@ -81,6 +81,8 @@ def test_the_floor_line_is_found_to_the_pixel_inside_the_cells():
     # uint8 images (0-255) give the same rows
     image = (_wall_over_floor(58) * 255).astype(np.uint8)
     np.testing.assert_allclose(floor_line_rows(image, rows, cols, 8), 57.5)
+    # two cells of one flat colour show no line: the cells' edge
+    np.testing.assert_allclose(floor_line_rows(np.full((64, 96, 3), 0.5), rows, cols, 8), 55.5)
 
 
 def test_the_wall_stands_on_the_floor_line_the_image_shows_not_on_the_cells_edge():
