@@ -421,11 +421,9 @@ def add_scene_planes(
         )
         args = (px, z, normals_all[idx], certainty[idx], K[p.view], c2w[p.view], found)
         new = paint_scene_planes(*args, shape, s, config, taken)
-        labels = None
-        if config.region_colour is not None and images is not None:
-            labels = colour_regions(
-                images[p.view], s, config.region_colour, config.region_min_cells, plane_config
-            )
+        labels, image = None, images[p.view] if images is not None else None
+        if config.region_colour is not None and image is not None:
+            labels = colour_regions(image, s, config.region_colour, config.region_min_cells, plane_config)
             new = merge_planes(new, paint_regions(*args, labels, s, config, taken | _cells(new, h, w, s)))
         if config.extent_margin_m is not None and len(new.depth):
             new = new.subset(within_extents(new, K[p.view], c2w[p.view], extents, directions, h * w))
@@ -443,7 +441,7 @@ def add_scene_planes(
                 directions,
                 s,
                 config.walls,
-                images[p.view],
+                image,
             )
             new = merge_planes(new, walls)
         if len(new.depth):
