@@ -87,15 +87,14 @@ def floor_line_rows(image: np.ndarray, rows: np.ndarray, cols: np.ndarray, strid
     gets its mean colour and roughness (mean absolute horizontal grey difference); the step is the row
     split with the least squared deviation from the two halves' means, each feature scaled by its spread
     over the two cells."""
-    img = image.astype(np.float64) / (255.0 if image.dtype == np.uint8 else 1.0)
-    grey = img.mean(-1)
-    rough = np.zeros_like(grey)
-    rough[:, :-1] = np.abs(np.diff(grey, axis=1))
     n = 2 * stride
-    y = rows[:, None] * stride + np.arange(n)  # (E, 2s) pixel rows
-    x = cols[:, None] * stride + np.arange(stride)  # (E, s) pixel columns
-    colour = img[y[:, :, None], x[:, None, :]].mean(2)  # (E, 2s, 3)
-    feats = np.concatenate([colour, rough[y[:, :, None], x[:, None, :]].mean(2)[..., None]], -1)
+    y = rows[:, None, None] * stride + np.arange(n)[:, None]  # (E, 2s, 1) pixel rows
+    x = cols[:, None, None] * stride + np.arange(stride + 1)  # (E, 1, s + 1): the cells' and one more
+    x = np.minimum(x, image.shape[1] - 1)  # at the image's edge the extra column repeats the last
+    strip = image[y, x].astype(np.float64) / (255.0 if image.dtype == np.uint8 else 1.0)  # (E, 2s, s+1, 3)
+    grey = strip.mean(-1)
+    rough = np.abs(np.diff(grey, axis=2)).mean(2)  # (E, 2s)
+    feats = np.concatenate([strip[:, :, :stride].mean(2), rough[..., None]], -1)
     feats = (feats - feats.mean(1, keepdims=True)) / (feats.std(1, keepdims=True) + 1e-6)
     # squared deviation of every split k (rows [0, k) and [k, 2s)) from the two halves' means
     csum, csq = np.cumsum(feats, 1), np.cumsum(feats**2, 1)
