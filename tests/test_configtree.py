@@ -36,6 +36,23 @@ def test_the_committed_table_is_the_dataclasses():
     assert by_name["priors.matcher.xfeat_matcher"]["choices"] == ["guided", "lighterglue", "star"]
 
 
+def test_field_help_is_its_doc_comment_not_a_plain_comment():
+    from dataclasses import dataclass
+
+    from sparis.pipeline.configtree import _comments
+
+    @dataclass
+    class Example:
+        # why the default is what it is (for the code's readers)
+        #: the help
+        a: float = 0.2
+        b: int = 1  #: inline help
+        # a plain comment alone
+        c: int = 2
+
+    assert _comments(Example) == {"a": "the help", "b": "inline help", "c": ""}
+
+
 def test_overrides_reach_every_part_of_the_config():
     base = JobConfig(*configs(parse_options({"profile": "fast"})))
     done = apply(

@@ -151,6 +151,8 @@ def _comments(cls: type) -> dict[str, str]:
         if text.startswith("#:"):
             above = (above + " " + text[2:].strip()).strip()
             continue
+        if text.startswith("#"):  # a plain comment (for the code's readers) is not the field's help
+            continue
         try:
             node = ast.parse(text.split("#:")[0].strip() or "pass").body[0]
         except SyntaxError:
