@@ -33,7 +33,9 @@ from sparis.geometry.camera import pixels_to_camera_directions
 class PoseRefineConfig:
     """How poses are refined (pixels, degrees, metres)."""
 
-    sigma_rot_deg: float = 0.5  #: prior std-dev of a camera's rotation correction (SLAM: ~0.5)
+    # few tracks overfit their match noise: at 10 views 61 % of the priors within 5 cm at 0.5, 83 % at 0.2
+    #: prior std-dev of each axis of a camera's rotation correction (SLAM's ~0.29; docs/priors.md 2b)
+    sigma_rot_deg: float = 0.2
     sigma_t_m: float = 0.01  #: prior std-dev of a camera's translation correction
     cauchy_px: float = 1.0  #: Cauchy scale of a reprojection error: observations beyond a few fade out
     iterations: int = 15  #: Levenberg-Marquardt iterations at most
