@@ -33,9 +33,12 @@ from sparis.geometry.camera import pixels_to_camera_directions
 class PoseRefineConfig:
     """How poses are refined (pixels, degrees, metres)."""
 
-    # few tracks overfit their match noise: at 10 views 61 % of the priors within 5 cm at 0.5, 83 % at 0.2
-    #: prior std-dev of each axis of a camera's rotation correction (SLAM's ~0.29; docs/priors.md 2b)
-    sigma_rot_deg: float = 0.2
+    #: prior std-dev of each axis of a camera's rotation correction, for a camera with ``full_observations``
+    #: or more (SLAM: ~0.29 per axis, 0.5 in all)
+    sigma_rot_deg: float = 0.5
+    #: a camera seen in fewer track observations gets a tighter rotation prior, as sqrt of their share: few
+    #: tracks overfit their match noise (docs/priors.md 2b)
+    full_observations: int = 2000
     sigma_t_m: float = 0.01  #: prior std-dev of a camera's translation correction
     cauchy_px: float = 1.0  #: Cauchy scale of a reprojection error: observations beyond a few fade out
     iterations: int = 15  #: Levenberg-Marquardt iterations at most
@@ -120,9 +123,11 @@ def refine_poses(
     ray = ray / ray[:, 2:]  # unit z: the parameter is the z-depth in the centre camera
     args = (K[c], c2w[c], ray[pt], K[o], c2w[o], tracks.observed.double())
     R = len(pt)
-    prior = torch.tensor(
-        [1 / math.radians(config.sigma_rot_deg) ** 2] * 3 + [1 / config.sigma_t_m**2] * 3, dtype=torch.float64
-    ).repeat(V)
+    prior = rotation_prior_scale(c, o, V, config.full_observations)[:, None] * torch.tensor(
+        [1 / math.radians(config.sigma_rot_deg) ** 2] * 3 + [0.0] * 3, dtype=torch.float64
+    )
+    prior[:, 3:] = 1 / config.sigma_t_m**2
+    prior = prior.reshape(-1)  # (6V,) precision of each correction component
     s2 = config.cauchy_px**2
 
     def errors(x: torch.Tensor, z: torch.Tensor) -> torch.Tensor:
@@ -196,6 +201,18 @@ def refine_poses(
         "max_translation_m": round(float(corr[:, 3:].norm(dim=-1).max()), 4),
     }
     return refined, info
+
+
+def rotation_prior_scale(centre: torch.Tensor, other: torch.Tensor, V: int, full: int) -> torch.Tensor:
+    """``(V,)`` factor on each camera's rotation-prior precision: ``full / n`` for a camera in ``n < full``
+    observations (its std-dev shrinks as ``sqrt(n / full)``), 1 from ``full`` on, at most 100.
+
+    ``centre``, ``other``: ``(R,)`` the two cameras of each observation (a track's centre and the view that
+    observed it); both count, as both poses move the reprojection."""
+    n = torch.bincount(torch.cat([centre, other]), minlength=V).double()
+    if full <= 0:
+        return torch.ones(V, dtype=torch.float64)
+    return (full / n.clamp(min=1)).clamp(1.0, 100.0)
 
 
 def align_to(poses: torch.Tensor, reference: torch.Tensor, views: list[int]) -> torch.Tensor:

@@ -13,6 +13,7 @@ from sparis.geometry.pose_refine import (
     corrected_poses,
     refine_poses,
     rodrigues,
+    rotation_prior_scale,
 )
 
 
@@ -130,3 +131,13 @@ def test_nothing_to_refine_returns_the_poses():
         K, noisy, Tracks(empty, torch.zeros(0, 2), torch.zeros(0), empty, empty, torch.zeros(0, 2))
     )
     assert torch.equal(out, noisy.double()) and info["tracks"] == 0
+
+
+def test_rotation_prior_tightens_for_cameras_in_few_observations():
+    # observations (centre, observer): 500 of cameras 1-3, 1000 of 2-3, 1500 of 3-4; camera 0 in none
+    centre = torch.tensor([1] * 500 + [2] * 1000 + [3] * 1500)
+    other = torch.tensor([3] * 500 + [3] * 1000 + [4] * 1500)
+    assert torch.bincount(torch.cat([centre, other])).tolist() == [0, 500, 1000, 3000, 1500]
+    # precision x full / n, so the std-dev x sqrt(n / full); a camera in none: capped at 100
+    assert rotation_prior_scale(centre, other, 5, 1000).tolist() == [100.0, 2.0, 1.0, 1.0, 1.0]
+    assert rotation_prior_scale(centre, other, 5, 0).tolist() == [1.0] * 5
