@@ -147,9 +147,12 @@ def test_cli_priors_exports_points(room_bundle, tmp_path, capsys):
     # The points lie on the GT surfaces (world frame, metres).
     vertices, faces = room_bundle.gt_mesh()
     gt = trimesh.Trimesh(vertices, faces, process=False)
-    # (every 10th point, so all views count: with refined poses one view's points alone can sit 2.5 cm
-    # off while the whole cloud's median improves, 1.1 -> 0.9 cm, as measured)
-    _, dist, _ = trimesh.proximity.closest_point(gt, cloud.vertices[::10])
+    # (5000 points drawn from all views: with refined poses one view's points alone can sit 2.5 cm off
+    # while the whole cloud's median improves, 1.1 -> 0.9 cm, as measured; trimesh's exact distance
+    # costs ~1000 candidate faces a point on this room, so every 10th of ~500k stereo points ran out of
+    # its memory limit)
+    sample = np.random.default_rng(0).choice(len(cloud.vertices), 5000, replace=False)
+    _, dist, _ = trimesh.proximity.closest_point(gt, cloud.vertices[sample])
     assert np.median(dist) < 0.02
     # the poses stage ran: exact poses, so the refinement barely moves them (the room's views)
     refined = Bundle.open(room_bundle.url)
