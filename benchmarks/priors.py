@@ -34,7 +34,7 @@ CAPTURED_TARGETS = {"median_m": 0.02, "within_5cm": 0.85, "min_prior_pixels": 50
 
 def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     """One captured scene through the job's stages up to the priors; their accuracy per view."""
-    from benchmarks.scenes import cabinet_scene, toy_scene, true_depth
+    from benchmarks.scenes import cabinet_scene, pose_errors, toy_scene, true_depth
     from sparis.data.bundle import Bundle
     from sparis.metrics.depth import sample_accuracy
     from sparis.pipeline.options import parse_options
@@ -74,7 +74,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     )
     counts = [len(p.depth) for p in views_priors.values()]
     stereo_counts = [len(p.depth) for p in stored.stereo.values()]
-    pose_error = _pose_error(bundle, scene)
+    pose_error = pose_errors(bundle, scene)
     rows = [
         {
             "view": v,
@@ -122,26 +122,6 @@ def _stereo_density(bundle, counts: list[int], config) -> float | None:
     width, height = bundle.image_size
     scale = max(1, math.ceil(width / config.max_width))
     return round(sum(counts) / (len(counts) * (width // scale) * (height // scale)), 4)
-
-
-def _pose_error(bundle, scene) -> dict:
-    """Median rotation (degrees) and position (cm) error of the selected views' poses against the true
-    ones, as given and as the poses stage left them."""
-    import numpy as np
-
-    where = {n: i for i, n in enumerate(scene.names)}
-    views = bundle.sampling().selected.tolist()
-    true = scene.c2w[[where[bundle.names[v]] for v in views]]
-
-    def errors(c2w):
-        rel = np.einsum("vji,vjk->vik", c2w[views, :3, :3], true[:, :3, :3])
-        cos = np.clip((np.trace(rel, axis1=1, axis2=2) - 1) / 2, -1, 1)
-        rot = np.degrees(np.arccos(cos))
-        pos = np.linalg.norm(c2w[views, :3, 3] - true[:, :3, 3], axis=1) * 100
-        return round(float(np.median(rot)), 3), round(float(np.median(pos)), 2)
-
-    (r0, p0), (r1, p1) = errors(bundle.input_c2w), errors(bundle.c2w)
-    return {"rot_err_deg_input": r0, "rot_err_deg_used": r1, "pos_err_cm_input": p0, "pos_err_cm_used": p1}
 
 
 def captured(only: str | None, views: int) -> None:

@@ -132,7 +132,9 @@ def _scene(job: dict, queue) -> None:
     """One scene in its own process: prepare -> reconstruct -> evaluate, timings, peak memory, baselines."""
     import trimesh
 
+    from benchmarks.scenes import pose_errors
     from sparis.data.bundle import Bundle
+    from sparis.engine.checkpoint import trained_poses
     from sparis.pipeline.options import JobOptions
     from sparis.pipeline.run import reconstruct
 
@@ -145,6 +147,7 @@ def _scene(job: dict, queue) -> None:
     peak = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
     bundle = Bundle.open(root / "out" / "scene.zarr")
     names = [bundle.names[v] for v in bundle.sampling().selected]
+    poses = pose_errors(bundle, scene, trained_poses(bundle))
     mesh = trimesh.load(root / "out" / "mesh.ply", force="mesh", process=False)
     _keep(job, "sparis", mesh)
     if job.get("keep"):
@@ -160,6 +163,7 @@ def _scene(job: dict, queue) -> None:
         "row": job["row"],
         **scene.evaluate(mesh, names),
         "pipeline_fscore": round(float(metrics.get("fscore", float("nan"))), 4),
+        "poses": poses,
         "seconds": metrics["seconds"],
         "total_s": total,
         "peak_rss_mb": peak,

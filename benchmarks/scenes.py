@@ -173,3 +173,25 @@ def true_depth(scene: Scene) -> dict[str, np.ndarray]:
     root = CABINET if (scene.dataset / "transforms.json").exists() else scene.dataset
     ds = load_dataset(root)
     return {f.name: read_depth(root / str(f.depth), ds.depth_scale) for f in ds.frames if f.depth}
+
+
+def pose_errors(bundle, scene: Scene, trained: np.ndarray | None = None) -> dict:
+    """Median rotation (degrees) and position (cm) error of the selected views' poses against the true
+    ones: as given, as the poses stage left them and, with ``trained`` ``(V, 4, 4)`` (every bundle view),
+    as training's pose corrections left them."""
+    where = {n: i for i, n in enumerate(scene.names)}
+    views = bundle.sampling().selected.tolist()
+    true = scene.c2w[[where[bundle.names[v]] for v in views]]
+
+    def errors(c2w: np.ndarray) -> tuple[float, float]:
+        rel = np.einsum("vji,vjk->vik", c2w[views, :3, :3], true[:, :3, :3])
+        cos = np.clip((np.trace(rel, axis1=1, axis2=2) - 1) / 2, -1, 1)
+        rot = np.degrees(np.arccos(cos))
+        pos = np.linalg.norm(c2w[views, :3, 3] - true[:, :3, 3], axis=1) * 100
+        return round(float(np.median(rot)), 3), round(float(np.median(pos)), 2)
+
+    (r0, p0), (r1, p1) = errors(bundle.input_c2w), errors(bundle.c2w)
+    out = {"rot_err_deg_input": r0, "rot_err_deg_used": r1, "pos_err_cm_input": p0, "pos_err_cm_used": p1}
+    if trained is not None:
+        out["rot_err_deg_trained"], out["pos_err_cm_trained"] = errors(trained)
+    return out

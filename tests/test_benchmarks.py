@@ -26,6 +26,9 @@ def test_reconstruct_benchmark_tiny_mode(capsys):
     assert row["range_m"][1] > 2.0 and row["kind"] == "tiny" and doc["by_kind"]["tiny"]
     # the tiny room is a toy room: its metrics are split by part too (its ball and box are objects)
     assert {"walls", "objects"} <= set(row["by_part"]) <= set(ROOM_PARTS)
+    # the poses' errors against the true ones: exact here; no trained ones with camera_opt off
+    assert row["poses"]["rot_err_deg_input"] == 0 and row["poses"]["pos_err_cm_input"] == 0
+    assert row["poses"]["rot_err_deg_used"] < 1 and "rot_err_deg_trained" not in row["poses"]
 
 
 @pytest.mark.parametrize(

@@ -4,7 +4,9 @@ Layout (``docs/bundle.md``)::
 
     training/   checkpoint (B,) uint8: torch.save of model, optimiser, iteration and RNG states;
                 attrs: config (the resolved :class:`ReconstructionConfig`, written when the stage starts),
-                iteration, history (the last 400 loss rows), warm_start, final_losses, seconds
+                iteration, history (the last 400 loss rows), warm_start, final_losses, seconds,
+                camera_corrections (where ``camera_opt`` learned pose corrections: per view, see
+                :func:`trained_poses`)
 
 The stored config is the one the checkpoint was trained with: a resumed run and everything that reads
 the trained model (mesh, metrics, ``sparis mesh``) use it, whatever profile is asked for later.
@@ -109,3 +111,18 @@ def is_trained(bundle: Bundle) -> bool:
 def training_info(bundle: Bundle) -> dict[str, Any]:
     """The finished training stage's statistics (config, history, warm start, final losses, seconds)."""
     return dict(bundle.require(TRAINING).attrs)
+
+
+def trained_poses(bundle: Bundle) -> np.ndarray | None:
+    """``(V, 4, 4)`` the bundle's poses with the finished training's learned corrections applied (the
+    views it did not learn keep theirs), or None where it learned none (``camera_opt`` off)."""
+    from sparis.geometry.pose_refine import corrected_poses
+
+    recorded = training_info(bundle).get("camera_corrections")
+    if not recorded:
+        return None
+    poses = bundle.c2w.copy()
+    views = recorded["views"]
+    corr = torch.as_tensor(recorded["corrections"], dtype=torch.float64)
+    poses[views] = corrected_poses(torch.as_tensor(poses[views], dtype=torch.float64), corr).numpy()
+    return poses

@@ -10,6 +10,7 @@ from typing import Any
 from sparis.engine.warmstart import WarmStartConfig
 from sparis.fields.encoding import GridConfig
 from sparis.fields.sdf import FieldConfig
+from sparis.models.camera_opt import CameraOptConfig
 from sparis.models.losses import LossConfig
 from sparis.models.surface import RenderConfig
 
@@ -55,6 +56,8 @@ class ReconstructionConfig:
     train: TrainConfig = dataclasses.field(default_factory=TrainConfig)  #: schedule
     warm_start: WarmStartConfig = dataclasses.field(default_factory=WarmStartConfig)  #: fit to priors first
     mesh: MeshConfig = dataclasses.field(default_factory=MeshConfig)  #: extraction
+    #: per-view pose corrections learned in training (off by default)
+    camera_opt: CameraOptConfig = dataclasses.field(default_factory=CameraOptConfig)
 
 
 PROFILES: dict[str, ReconstructionConfig] = {

@@ -9,6 +9,7 @@ import torch
 from sparis.geometry.camera import camera_rays
 from sparis.geometry.transforms import transform_points
 from sparis.models.batch import Group, Key, RayBatch, RayGroup
+from sparis.models.camera_opt import CameraCorrections
 from sparis.priors.build import ViewPriors
 from sparis.priors.mvs import StereoPriors
 from sparis.priors.planes import PlanePriors, plane_normals
@@ -23,6 +24,8 @@ class RaySampler:
             priors; K ``(V, 3, 3)``,
             c2w ``(V, 4, 4)``: all bundle views, world frame; world_from_norm ``(4, 4)``.
         rng: the one random stream of the run (checkpointed with it).
+        cameras: per-view pose corrections learned in training, or None (the poses as given): every
+            ray, prior depth and world-frame normal then follows the corrected pose, differentiably.
     """
 
     def __init__(
@@ -37,10 +40,11 @@ class RaySampler:
         c2w: torch.Tensor,
         world_from_norm: torch.Tensor,
         rng: np.random.Generator,
+        cameras: CameraCorrections | None = None,
     ):
         self.views, self.images, self.normals = views, images, normals
         self.priors, self.planes, self.stereo = priors, planes, stereo
-        self.K, self.c2w, self.rng = K, c2w, rng
+        self.K, self.c2w, self.rng, self.cameras = K, c2w, rng, cameras
         self.device = K.device
         self.world_from_norm = world_from_norm
         self.norm_from_world = torch.linalg.inv(world_from_norm)
@@ -52,15 +56,24 @@ class RaySampler:
             for v, pl in planes.items()
         }
 
+    def _pose(self, view: int) -> torch.Tensor:
+        """``(4, 4)`` the view's camera-to-world pose, corrected where the run learns corrections."""
+        c2w = self.c2w[view]
+        return c2w if self.cameras is None else self.cameras.pose(c2w, view)
+
+    def _world_normals(self, view: int, normals: torch.Tensor) -> torch.Tensor:
+        """``(N, 3)`` world-frame normals of the given pose turned with the view's correction."""
+        return normals if self.cameras is None else normals @ self.cameras.rotation(view).T
+
     def _rays(self, view: int, pixels: torch.Tensor) -> RayGroup:
         """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
-        o, d = camera_rays(self.K[view], self.c2w[view], pixels)
+        o, d = camera_rays(self.K[view], self._pose(view), pixels)
         ids = torch.full((len(pixels),), view, device=self.device, dtype=torch.long)
         return RayGroup(transform_points(self.norm_from_world, o), d, ids)
 
     def _ray_depth(self, z: torch.Tensor, dirs: torch.Tensor, view: int) -> torch.Tensor:
         """z-depths (metres) of ``view`` along unit rays ``dirs`` -> ray distances, normalised units."""
-        return z / (dirs @ self.c2w[view, :3, 2]) * self.scale
+        return z / (dirs @ self._pose(view)[:3, 2]) * self.scale
 
     def _tensor(self, a: np.ndarray) -> torch.Tensor:
         return torch.as_tensor(a, device=self.device).float()
@@ -77,7 +90,7 @@ class RaySampler:
         batch.data[Key.RGB] = self.images[view].reshape(-1, 3)[idx]
         batch.data[Key.WORLD_FROM_NORM] = self.world_from_norm
         if self.normals is not None and view in self.normals:
-            batch.data[Key.NORMAL] = self.normals[view].reshape(-1, 3)[idx]
+            batch.data[Key.NORMAL] = self._world_normals(view, self.normals[view].reshape(-1, 3)[idx])
         pri = self.priors.get(view)
         if pri is not None and len(pri.depth) and prior_rays > 0:
             self._add_priors(batch, view, pri, prior_rays)
@@ -89,7 +102,8 @@ class RaySampler:
             z = torch.as_tensor(plane.depth[sel], device=self.device)
             batch.data[Key.PLANE_DEPTH] = self._ray_depth(z, group.dirs, view)
             batch.data[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
-            batch.data[Key.PLANE_NORMAL] = self.plane_normals[view][torch.as_tensor(sel, device=self.device)]
+            normal = self.plane_normals[view][torch.as_tensor(sel, device=self.device)]
+            batch.data[Key.PLANE_NORMAL] = self._world_normals(view, normal)
         stereo = self.stereo.get(view)
         if stereo is not None and len(stereo.depth) and stereo_rays > 0:
             sel = self.rng.integers(0, len(stereo.depth), stereo_rays)
@@ -113,4 +127,4 @@ class RaySampler:
         data[Key.PRIOR_WEIGHT] = self._tensor(pri.weight[sel])
         data[Key.PIXEL_REF], data[Key.PIXEL_SRC] = px_r, px_s
         data[Key.K_REF], data[Key.K_SRC] = self.K[view], self.K[src]
-        data[Key.C2W_REF], data[Key.C2W_SRC] = self.c2w[view], self.c2w[src]
+        data[Key.C2W_REF], data[Key.C2W_SRC] = self._pose(view), self._pose(src)

@@ -19,6 +19,7 @@ from sparis.engine.rays import RaySampler
 from sparis.engine.warmstart import fit_targets, warm_start
 from sparis.errors import SparisError
 from sparis.models.batch import RayBatch
+from sparis.models.camera_opt import CameraCorrections
 from sparis.models.surface import SurfaceModel
 from sparis.priors.codec import PriorSet, read_priors
 
@@ -96,6 +97,10 @@ class Trainer:
         use_planes = config.loss.plane > 0 and config.train.plane_rays > 0
         use_stereo = config.loss.stereo > 0 and config.train.stereo_rays > 0
         self.prior_set = stored.for_training(use_planes, use_stereo)
+        cam = config.camera_opt
+        self.cameras = CameraCorrections(bundle.num_views, self.views, cam).to(dev) if cam.lr > 0 else None
+        # its own Adam: the fields' groups and their schedule stay as they are with it off
+        self.camera_optim = torch.optim.Adam(self.cameras.parameters(), cam.lr) if self.cameras else None
         self.priors, self.planes = self.prior_set.triangulated, self.prior_set.plane
         self.sampler = RaySampler(
             self.views,
@@ -108,6 +113,7 @@ class Trainer:
             self.c2w,
             self.world_from_norm,
             self.rng,
+            self.cameras,
         )
         self.model = SurfaceModel(config.field, config.render, bundle.num_views, config.loss).to(dev)
         cfg = config.train
@@ -164,12 +170,17 @@ class Trainer:
         batch = self.batch()
         terms = self.model.get_loss_dict(self.model.get_outputs(batch), batch)
         self.optim.zero_grad(set_to_none=True)
+        if self.camera_optim is not None:
+            self.camera_optim.zero_grad(set_to_none=True)
         finite = bool(torch.isfinite(terms["total"]))
         if finite:
             terms["total"].backward()
             finite = _finite(p.grad for p in self._checked)
+            if self.cameras is not None:
+                finite = finite and _finite([self.cameras.params.grad])
         if finite:
             self.optim.step()
+            self._step_cameras()
             self._bad_run = 0
         else:  # one bad batch is skipped; a run of them means the model itself went wrong
             self.optim.zero_grad(set_to_none=True)
@@ -187,6 +198,20 @@ class Trainer:
         values["beta"] = float(self.model.beta.detach())
         return values
 
+    def _step_cameras(self) -> None:
+        """Move the pose corrections once the fields have settled (``camera_opt.start``), then take
+        out their gauge."""
+        if self.cameras is None or self.camera_optim is None:
+            return
+        cfg = self.config
+        if self.iteration < cfg.camera_opt.start * cfg.train.iterations:
+            return
+        decay = cfg.train.lr_decay ** (self.iteration / max(1, cfg.train.iterations))
+        for group in self.camera_optim.param_groups:
+            group["lr"] = cfg.camera_opt.lr * decay
+        self.camera_optim.step()
+        self.cameras.constrain()
+
     # --- checkpoints -------------------------------------------------------------------------------
 
     def state(self) -> bytes:
@@ -198,6 +223,11 @@ class Trainer:
                 "iteration": self.iteration,
                 "rng": self.rng.bit_generator.state,
                 "torch_rng": torch.get_rng_state(),
+                **(
+                    {"cameras": self.cameras.state_dict(), "camera_optim": self.camera_optim.state_dict()}
+                    if self.cameras is not None and self.camera_optim is not None
+                    else {}
+                ),
             },
             buf,
         )
@@ -210,9 +240,14 @@ class Trainer:
         self.iteration = int(state["iteration"])
         self.rng.bit_generator.state = state["rng"]
         torch.set_rng_state(state["torch_rng"])
+        if self.cameras is not None and self.camera_optim is not None and "cameras" in state:
+            self.cameras.load_state_dict(state["cameras"])
+            self.camera_optim.load_state_dict(state["camera_optim"])
 
     def save_checkpoint(self, record: TrainingRecord) -> None:
-        if not _finite(self.model.parameters()):
+        if not _finite(self.model.parameters()) or (
+            self.cameras is not None and not _finite(self.cameras.parameters())
+        ):
             raise TrainingDiverged(
                 f"the model's parameters are not finite at iteration {self.iteration}; the last finite"
                 " checkpoint is kept"
@@ -292,6 +327,8 @@ class Trainer:
             record.update(
                 final_losses=last, seconds=round(time.perf_counter() - start, 2), skipped_steps=self.skipped
             )
+            if self.cameras is not None:
+                record.update(camera_corrections=self.cameras.summary())
         return last
 
 

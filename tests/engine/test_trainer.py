@@ -1,5 +1,6 @@
 import dataclasses
 import json
+import math
 
 import numpy as np
 import pytest
@@ -10,7 +11,7 @@ from sparis.cli import main
 from sparis.data.bundle import Bundle
 from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
-from sparis.engine.checkpoint import TrainingRecord, stored_config, training_info
+from sparis.engine.checkpoint import TrainingRecord, stored_config, trained_poses, training_info
 from sparis.engine.config import ABLATIONS, PROFILES, from_dict, profile, to_dict
 from sparis.engine.trainer import Cancelled, Trainer, TrainingDiverged
 from sparis.models.batch import Group, Key, Outputs, RayBatch, RayGroup
@@ -526,3 +527,44 @@ def test_a_resumed_run_trains_under_the_config_it_started_with(tiny_bundle):
     assert stored_config(tiny_bundle).train.iterations == 12
     # and what reads the trained model builds it from that config
     assert stored_config(tiny_bundle, device="cpu") == smoke(12)
+
+
+def test_pose_corrections_train_from_their_start_resume_and_are_recorded(tiny_bundle):
+    from sparis.models.camera_opt import CameraOptConfig
+
+    base = smoke(20, every=10)
+    config = dataclasses.replace(base, camera_opt=CameraOptConfig(lr=0.05, start=0.25))
+    assert Trainer(tiny_bundle, base).cameras is None  # off by default: the poses stay as given
+    trainer = Trainer(tiny_bundle, config)
+    for _ in range(5):  # iterations 0..4: before its start (0.25 of 20), the corrections stay zero
+        trainer.step()
+    assert not trainer.cameras.params.any()
+    trainer.step()
+    moved = trainer.cameras.params.detach()[trainer.views]
+    assert moved.abs().max() > 0 and torch.allclose(moved.mean(0), torch.zeros(6), atol=1e-6)
+    # killed at 10 and resumed: the corrections and their optimiser come back from the checkpoint
+    tiny_bundle.group.attrs["stages"] = {k: v for k, v in tiny_bundle.stages.items() if k != "training"}
+    straight = Trainer(tiny_bundle, config)
+    straight.run()
+    tiny_bundle.group.attrs["stages"] = {k: v for k, v in tiny_bundle.stages.items() if k != "training"}
+    calls = {"n": 0}
+    with pytest.raises(Cancelled):
+        Trainer(
+            tiny_bundle, config, should_stop=lambda: calls.update(n=calls["n"] + 1) or calls["n"] > 10
+        ).run()
+    resumed = Trainer(tiny_bundle, config)
+    resumed.run()
+    assert torch.allclose(resumed.cameras.params, straight.cameras.params, atol=1e-4)
+    info = training_info(tiny_bundle)
+    recorded = info["camera_corrections"]
+    assert recorded["views"] == trainer.views and len(recorded["corrections"]) == len(trainer.views)
+    assert max(recorded["rotation_deg"]) <= 3 * 0.5 * math.sqrt(3) + 1e-6  # bounded by max_sigmas per axis
+    # the trained poses: the bundle's, corrected as recorded
+    poses = trained_poses(tiny_bundle)
+    v = recorded["views"][0]
+    shift = np.linalg.norm(poses[v, :3, 3] - tiny_bundle.c2w[v, :3, 3]) * 100
+    assert shift == pytest.approx(recorded["translation_cm"][0], abs=1e-3)
+    np.testing.assert_allclose(np.linalg.det(poses[:, :3, :3]), 1.0, atol=1e-6)
+    tiny_bundle.group.attrs["stages"] = {k: v for k, v in tiny_bundle.stages.items() if k != "training"}
+    Trainer(tiny_bundle, base).run()
+    assert trained_poses(tiny_bundle) is None  # camera_opt off: no corrections recorded
