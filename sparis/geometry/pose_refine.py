@@ -38,7 +38,7 @@ class PoseRefineConfig:
     sigma_rot_deg: float = 0.5
     #: a camera seen in fewer track observations gets a tighter rotation prior, as sqrt of their share: few
     #: tracks overfit their match noise (docs/priors.md 2b)
-    full_observations: int = 0
+    full_observations: int = 2000
     sigma_t_m: float = 0.01  #: prior std-dev of a camera's translation correction
     cauchy_px: float = 1.0  #: Cauchy scale of a reprojection error: observations beyond a few fade out
     iterations: int = 15  #: Levenberg-Marquardt iterations at most
