@@ -56,24 +56,30 @@ class RaySampler:
             for v, pl in planes.items()
         }
 
-    def _pose(self, view: int) -> torch.Tensor:
-        """``(4, 4)`` the view's camera-to-world pose, corrected where the run learns corrections."""
+    def _pose(self, view: int, prior: bool = False) -> torch.Tensor:
+        """``(4, 4)`` the view's camera-to-world pose, corrected where the run learns corrections (for a
+        ``prior`` ray's loss, differentiably only with ``camera_opt.through_priors``)."""
         c2w = self.c2w[view]
-        return c2w if self.cameras is None else self.cameras.pose(c2w, view)
+        if self.cameras is None:
+            return c2w
+        return self.cameras.pose(c2w, view, learn=not prior or self.cameras.config.through_priors)
 
-    def _world_normals(self, view: int, normals: torch.Tensor) -> torch.Tensor:
+    def _world_normals(self, view: int, normals: torch.Tensor, prior: bool = False) -> torch.Tensor:
         """``(N, 3)`` world-frame normals of the given pose turned with the view's correction."""
-        return normals if self.cameras is None else normals @ self.cameras.rotation(view).T
+        if self.cameras is None:
+            return normals
+        learn = not prior or self.cameras.config.through_priors
+        return normals @ self.cameras.rotation(view, learn).T
 
-    def _rays(self, view: int, pixels: torch.Tensor) -> RayGroup:
+    def _rays(self, view: int, pixels: torch.Tensor, prior: bool = False) -> RayGroup:
         """World pixel rays of ``view`` -> normalised-frame origins and unit directions."""
-        o, d = camera_rays(self.K[view], self._pose(view), pixels)
+        o, d = camera_rays(self.K[view], self._pose(view, prior), pixels)
         ids = torch.full((len(pixels),), view, device=self.device, dtype=torch.long)
         return RayGroup(transform_points(self.norm_from_world, o), d, ids)
 
     def _ray_depth(self, z: torch.Tensor, dirs: torch.Tensor, view: int) -> torch.Tensor:
         """z-depths (metres) of ``view`` along unit rays ``dirs`` -> ray distances, normalised units."""
-        return z / (dirs @ self._pose(view)[:3, 2]) * self.scale
+        return z / (dirs @ self._pose(view, prior=True)[:3, 2]) * self.scale
 
     def _tensor(self, a: np.ndarray) -> torch.Tensor:
         return torch.as_tensor(a, device=self.device).float()
@@ -97,17 +103,17 @@ class RaySampler:
         plane = self.planes.get(view)
         if plane is not None and plane_rays > 0:
             sel = self.rng.integers(0, len(plane.depth), plane_rays)
-            group = self._rays(view, torch.as_tensor(plane.pixel[sel], device=self.device))
+            group = self._rays(view, torch.as_tensor(plane.pixel[sel], device=self.device), prior=True)
             batch.groups[Group.PLANE] = group
             z = torch.as_tensor(plane.depth[sel], device=self.device)
             batch.data[Key.PLANE_DEPTH] = self._ray_depth(z, group.dirs, view)
             batch.data[Key.PLANE_CERTAINTY] = torch.as_tensor(plane.certainty[sel], device=self.device)
             normal = self.plane_normals[view][torch.as_tensor(sel, device=self.device)]
-            batch.data[Key.PLANE_NORMAL] = self._world_normals(view, normal)
+            batch.data[Key.PLANE_NORMAL] = self._world_normals(view, normal, prior=True)
         stereo = self.stereo.get(view)
         if stereo is not None and len(stereo.depth) and stereo_rays > 0:
             sel = self.rng.integers(0, len(stereo.depth), stereo_rays)
-            group = self._rays(view, self._tensor(stereo.pixel[sel]))
+            group = self._rays(view, self._tensor(stereo.pixel[sel]), prior=True)
             batch.groups[Group.STEREO] = group
             batch.data[Key.STEREO_DEPTH] = self._ray_depth(self._tensor(stereo.depth[sel]), group.dirs, view)
             batch.data[Key.STEREO_CERTAINTY] = self._tensor(stereo.certainty[sel])
@@ -117,7 +123,7 @@ class RaySampler:
         sel = self.rng.integers(0, len(pri.depth), count)
         src = pri.source
         px_r, px_s = self._tensor(pri.pixel[sel]), self._tensor(pri.pixel_src[sel])
-        ref_rays, src_rays = self._rays(view, px_r), self._rays(src, px_s)
+        ref_rays, src_rays = self._rays(view, px_r, prior=True), self._rays(src, px_s, prior=True)
         batch.groups[Group.PRIOR_REF], batch.groups[Group.PRIOR_SRC] = ref_rays, src_rays
         data = batch.data
         # z-depth (metres) -> distance along the unit ray, normalised units
@@ -127,4 +133,4 @@ class RaySampler:
         data[Key.PRIOR_WEIGHT] = self._tensor(pri.weight[sel])
         data[Key.PIXEL_REF], data[Key.PIXEL_SRC] = px_r, px_s
         data[Key.K_REF], data[Key.K_SRC] = self.K[view], self.K[src]
-        data[Key.C2W_REF], data[Key.C2W_SRC] = self._pose(view), self._pose(src)
+        data[Key.C2W_REF], data[Key.C2W_SRC] = self._pose(view, prior=True), self._pose(src, prior=True)

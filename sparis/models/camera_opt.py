@@ -33,6 +33,9 @@ class CameraOptConfig:
     max_sigmas: float = 3.0  #: each component is bounded by this many units
     #: fraction of the iterations before the corrections move (the fields first settle on the priors)
     start: float = 0.1
+    #: the prior rays' losses move the corrections too (False: the colour rays' only, as BARF: the priors
+    #: were triangulated with the poses being corrected, and pull them towards their own errors)
+    through_priors: bool = False
 
 
 class CameraCorrections(nn.Module):
@@ -54,13 +57,18 @@ class CameraCorrections(nn.Module):
         """``(6,)`` the view's correction: rotation vector (radians), translation (metres)."""
         return self.params[view] * self.unit
 
-    def pose(self, c2w: torch.Tensor, view: int) -> torch.Tensor:
-        """The view's corrected ``(4, 4)`` pose from its given ``c2w`` (differentiable in the correction)."""
-        return corrected_poses(c2w, self.correction(view).to(c2w.dtype))
+    def pose(self, c2w: torch.Tensor, view: int, learn: bool = True) -> torch.Tensor:
+        """The view's corrected ``(4, 4)`` pose from its given ``c2w`` (differentiable in the correction
+        when ``learn``)."""
+        return corrected_poses(c2w, self._correction(view, learn).to(c2w.dtype))
 
-    def rotation(self, view: int) -> torch.Tensor:
+    def rotation(self, view: int, learn: bool = True) -> torch.Tensor:
         """``(3, 3)`` the correction's rotation: a world-frame normal of the view turns by it."""
-        return rodrigues(self.correction(view)[:3])
+        return rodrigues(self._correction(view, learn)[:3])
+
+    def _correction(self, view: int, learn: bool) -> torch.Tensor:
+        x = self.correction(view)
+        return x if learn else x.detach()
 
     @torch.no_grad()
     def constrain(self) -> None:

@@ -77,3 +77,14 @@ def test_the_sampler_follows_the_corrected_poses_differentiably():
     grad = cams.params.grad
     assert torch.isfinite(grad).all() and (grad[view].abs() > 0).sum() >= 4
     assert (grad[1 - view] == 0).all()
+
+
+@pytest.mark.parametrize("through_priors", [False, True])
+def test_prior_rays_move_the_corrections_only_when_asked(through_priors):
+    cams = CameraCorrections(2, [0, 1], CameraOptConfig(lr=0.01, through_priors=through_priors))
+    sampler = _sampler(cams)
+    assert sampler._pose(0).requires_grad  # the colour rays' pose always learns
+    # the priors were triangulated with these poses: by default their losses do not pull on them
+    assert sampler._pose(0, prior=True).requires_grad == through_priors
+    normals = torch.tensor([[0.0, 0.0, 1.0]])
+    assert sampler._world_normals(0, normals, prior=True).requires_grad == through_priors
