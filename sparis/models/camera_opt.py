@@ -33,9 +33,9 @@ class CameraOptConfig:
     max_sigmas: float = 3.0  #: each component is bounded by this many units
     #: fraction of the iterations before the corrections move (the fields first settle on the priors)
     start: float = 0.1
-    #: the prior rays' losses move the corrections too (False: the colour rays' only, as BARF: the priors
-    #: were triangulated with the poses being corrected, and pull them towards their own errors)
-    through_priors: bool = False
+    #: the prior rays' losses move the corrections too (False: the colour rays' only, as BARF; measured
+    #: worse here, docs/reconstruction.md: those rays' pose gradient is mostly noise at this budget)
+    through_priors: bool = True
 
 
 class CameraCorrections(nn.Module):
