@@ -26,6 +26,7 @@ import zarr
 
 from sparis.data.bundle import Bundle, BundleError, read_array, write_array
 from sparis.engine.config import ReconstructionConfig, from_dict, to_dict
+from sparis.geometry.pose_refine import corrected_poses
 
 TRAINING = "training"
 
@@ -116,8 +117,6 @@ def training_info(bundle: Bundle) -> dict[str, Any]:
 def trained_poses(bundle: Bundle) -> np.ndarray | None:
     """``(V, 4, 4)`` the bundle's poses with the finished training's learned corrections applied (the
     views it did not learn keep theirs), or None where it learned none (``camera_opt`` off)."""
-    from sparis.geometry.pose_refine import corrected_poses
-
     recorded = training_info(bundle).get("camera_corrections")
     if not recorded:
         return None

@@ -155,9 +155,14 @@ class Trainer:
     def _set_lr(self) -> None:
         cfg = self.config.train
         warm = min(1.0, (self.iteration + 1) / max(1, cfg.warmup))
-        decay = cfg.lr_decay ** (self.iteration / max(1, cfg.iterations))
+        decay = self._decay()
         for group, base in zip(self.optim.param_groups, self.base_lrs, strict=True):
             group["lr"] = base * warm * decay
+
+    def _decay(self) -> float:
+        """The learning rates' exponential decay at this iteration (to ``lr_decay`` at the end)."""
+        cfg = self.config.train
+        return cfg.lr_decay ** (self.iteration / max(1, cfg.iterations))
 
     def _schedules(self, iteration: int) -> None:
         for callback in self.callbacks:
@@ -206,9 +211,8 @@ class Trainer:
         cfg = self.config
         if self.iteration < cfg.camera_opt.start * cfg.train.iterations:
             return
-        decay = cfg.train.lr_decay ** (self.iteration / max(1, cfg.train.iterations))
         for group in self.camera_optim.param_groups:
-            group["lr"] = cfg.camera_opt.lr * decay
+            group["lr"] = cfg.camera_opt.lr * self._decay()
         self.camera_optim.step()
         self.cameras.constrain()
 
