@@ -258,6 +258,35 @@ def plane_priors(
     )
 
 
+def sample_view_maps(
+    points: np.ndarray, K: np.ndarray, c2w: np.ndarray, maps: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each view's z-depth of world points and its map's value at their (rounded) pixel.
+
+    Args:
+        points: ``(Q, 3)`` world, metres; K ``(V, 3, 3)``, c2w ``(V, 4, 4)``; maps ``(V, H, W)``.
+    Returns:
+        ``z (V, Q)`` and ``value (V, Q)``, NaN where the point is behind the view or outside its image.
+    """
+    h, w = maps.shape[1:]
+    X = torch.as_tensor(points, dtype=torch.float64)
+    zs = np.full((len(K), len(points)), np.nan)
+    values = np.full((len(K), len(points)), np.nan)
+    for v in range(len(K)):
+        uv_t, z_t = project(
+            torch.as_tensor(K[v], dtype=torch.float64), torch.as_tensor(c2w[v], dtype=torch.float64), X
+        )
+        z = z_t.numpy()
+        uv = np.nan_to_num(uv_t.numpy(), nan=-1.0, posinf=-1.0, neginf=-1.0)
+        uv[z <= 0] = -1.0  # behind the camera: no pixel
+        u = np.round(np.clip(uv[:, 0], -1, w)).astype(int)
+        r = np.round(np.clip(uv[:, 1], -1, h)).astype(int)
+        ok = (z > 0) & (u >= 0) & (u < w) & (r >= 0) & (r < h)
+        zs[v, ok] = z[ok]
+        values[v, ok] = maps[v][r[ok], u[ok]]
+    return zs, values
+
+
 def in_free_space(
     points: np.ndarray, K: np.ndarray, c2w: np.ndarray, depth_maps: np.ndarray, margin: float
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -270,26 +299,11 @@ def in_free_space(
     Returns:
         ``free (Q,)`` bool and ``checked (Q,)`` bool (some view has a prior depth where the point projects).
     """
-    free = np.zeros(len(points), bool)
-    checked = np.zeros(len(points), bool)
-    h, w = depth_maps.shape[1:]
-    X = torch.as_tensor(points, dtype=torch.float64)
-    for v in range(len(K)):
-        uv_t, z_t = project(
-            torch.as_tensor(K[v], dtype=torch.float64), torch.as_tensor(c2w[v], dtype=torch.float64), X
-        )
-        z = z_t.numpy()
-        uv = np.nan_to_num(uv_t.numpy(), nan=-1.0, posinf=-1.0, neginf=-1.0)
-        uv[z <= 0] = -1.0  # behind the camera: no pixel
-        u = np.round(np.clip(uv[:, 0], -1, w)).astype(int)
-        r = np.round(np.clip(uv[:, 1], -1, h)).astype(int)
-        ok = (z > 0) & (u >= 0) & (u < w) & (r >= 0) & (r < h)
-        seen = np.full(len(points), np.nan)
-        seen[ok] = depth_maps[v][r[ok], u[ok]]
-        known = np.isfinite(seen)
-        checked |= known
-        free[known] |= z[known] < (1 - margin) * seen[known]
-    return free, checked
+    z, seen = sample_view_maps(points, K, c2w, depth_maps)
+    known = np.isfinite(seen)
+    with np.errstate(invalid="ignore"):
+        free = known & (z < (1 - margin) * seen)
+    return free.any(0), known.any(0)
 
 
 def drop_free_space_regions(
