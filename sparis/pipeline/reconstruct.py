@@ -13,6 +13,7 @@ from sparis.data.bundle import Bundle
 from sparis.engine.checkpoint import is_trained, resumed_config
 from sparis.engine.config import ReconstructionConfig
 from sparis.engine.trainer import Progress, Trainer, load_trained, resolve_device
+from sparis.mesh.carve import free_space_faces, margins, prior_noise
 from sparis.mesh.codec import read_mesh, write_mesh
 from sparis.mesh.extract import extract_surface, remove_small_components
 from sparis.mesh.topology import submesh
@@ -68,6 +69,11 @@ def extract_world_mesh(
     if len(mesh.faces) == 0:
         return mesh
     world = bundle.world_from_normalised
+    carving = None
+    if config.mesh.carve_margin > 0:
+        mesh, carving = _carve(bundle, mesh, config)
+        if len(mesh.faces) == 0:
+            return mesh
     if config.mesh.crop_to_views:
         views = bundle.sampling().selected
         w, h = bundle.image_size
@@ -77,7 +83,32 @@ def extract_world_mesh(
         mesh = submesh(mesh, keep)
     mesh.visual = trimesh.visual.ColorVisuals(mesh, vertex_colors=_vertex_colours(model, mesh, device))
     mesh.apply_transform(world)
+    if carving is not None:
+        mesh.metadata["carving"] = carving
     return mesh
+
+
+def _carve(
+    bundle: Bundle, mesh: trimesh.Trimesh, config: ReconstructionConfig
+) -> tuple[trimesh.Trimesh, dict]:
+    """Free-space carving of a normalised-frame mesh (``sparis.mesh.carve``), with what it did."""
+    cfg = config.mesh
+    w, h = bundle.image_size
+    world_mesh = mesh.copy()
+    world_mesh.apply_transform(bundle.world_from_normalised)
+    priors = read_priors(bundle)
+    noise = prior_noise(world_mesh, priors, bundle.K, bundle.c2w, w, h)
+    used = margins(noise, cfg.carve_margin, cfg.carve_sigmas)
+    free = free_space_faces(world_mesh, priors, bundle.K, bundle.c2w, w, h, used, cfg.carve_radius)
+    # carving can cut a floater loose from what it touched: the pieces go with the small parts
+    out = remove_small_components(submesh(mesh, ~free), cfg.min_component_faces)
+    info = {
+        "prior_noise": {k: round(v, 5) for k, v in noise.items()},
+        "margins": {k: round(v, 5) for k, v in used.items()},
+        "free_faces": int(free.sum()),
+        "removed_faces": len(mesh.faces) - len(out.faces),
+    }
+    return out, info
 
 
 def _vertex_colours(model, mesh: trimesh.Trimesh, device: torch.device) -> np.ndarray:
@@ -99,7 +130,12 @@ def run_mesh(bundle: Bundle, config: ReconstructionConfig) -> trimesh.Trimesh:
     """Stage ``mesh``: store the extracted mesh (world frame) in the bundle."""
     mesh = extract_world_mesh(bundle, config)
     write_mesh(
-        bundle, mesh, mesh_statistics(mesh), resolution=config.mesh.resolution, config=asdict(config.mesh)
+        bundle,
+        mesh,
+        mesh_statistics(mesh),
+        resolution=config.mesh.resolution,
+        config=asdict(config.mesh),
+        carving=mesh.metadata.get("carving"),
     )
     return mesh
 
