@@ -45,7 +45,7 @@ class MeshConfig:
     min_component_faces: float = 0.002  #: drop connected parts with fewer faces than this fraction
     crop_to_views: bool = True  #: keep only triangles some input camera sees
     #: drop triangles nearer than (1 - margin) times a view's prior depth where they project: floaters in
-    #: space the views saw through (sparis.mesh.carve). The margin: at least this (0: no carving) ...
+    #: space the views saw through (sparis.pipeline.carve). The margin: at least this (0: no carving) ...
     carve_margin: float = 0.02
     carve_sigmas: float = 3.0  #: ... and this many times the prior kind's depth noise against the mesh
     carve_radius: int = 6  #: each prior depth covers this many pixels around it (the nearest wins)

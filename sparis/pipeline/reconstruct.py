@@ -13,7 +13,6 @@ from sparis.data.bundle import Bundle
 from sparis.engine.checkpoint import is_trained, resumed_config
 from sparis.engine.config import ReconstructionConfig
 from sparis.engine.trainer import Progress, Trainer, load_trained, resolve_device
-from sparis.mesh.carve import free_space_faces, margins, prior_noise
 from sparis.mesh.codec import read_mesh, write_mesh
 from sparis.mesh.extract import extract_surface, remove_small_components
 from sparis.mesh.topology import submesh
@@ -22,6 +21,7 @@ from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes, range_
 from sparis.metrics.mesh import mesh_statistics
 from sparis.metrics.rendered import RenderMetricsConfig, depth_agreement, psnr, render_pixels
 from sparis.metrics.visibility import visible_faces
+from sparis.pipeline.carve import free_space_faces, margins, prior_noise
 from sparis.priors.build import view_points_world
 from sparis.priors.codec import read_priors
 
@@ -91,7 +91,7 @@ def extract_world_mesh(
 def _carve(
     bundle: Bundle, mesh: trimesh.Trimesh, config: ReconstructionConfig
 ) -> tuple[trimesh.Trimesh, dict]:
-    """Free-space carving of a normalised-frame mesh (``sparis.mesh.carve``), with what it did."""
+    """Free-space carving of a normalised-frame mesh (``sparis.pipeline.carve``), with what it did."""
     cfg = config.mesh
     w, h = bundle.image_size
     world_mesh = mesh.copy()

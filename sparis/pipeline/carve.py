@@ -5,7 +5,7 @@ that projects there at z < (1 - margin) D is a floater. Sparse views leave such 
 colour loss is satisfied by a blob in front of a wall (the 10-view realistic room: a quarter of its
 predicted points, docs/reconstruction.md). Every prior kind counts (triangulated, plane and stereo
 depths); each depth stands for a small square of pixels, and where squares overlap the *nearest* depth
-wins, so an object's silhouette is never carved by the wall behind it. Conventions as everywhere
+wins, so an object's silhouette is not carved by the wall behind it. Conventions as everywhere
 (``sparis.geometry.conventions``): OpenCV axes, z-depth, metres, world frame.
 """
 
@@ -24,6 +24,7 @@ from sparis.priors.planes import sample_view_maps
 MAX_WIDTH = 640  #: depth maps are kept at an integer downscale at most this wide (memory on big inputs)
 NOISE_STRIDE = 4  #: :func:`prior_noise` casts every so many pixels' rays
 MIN_NOISE_SAMPLES = 50  #: a kind with fewer samples keeps the floor margin
+CHUNK = 65536  #: triangles checked at a time
 
 
 def splat_nearest(pixels: np.ndarray, depths: np.ndarray, width: int, height: int, radius: int) -> np.ndarray:
@@ -134,12 +135,16 @@ def free_space_faces(
     Ks = K[views].astype(np.float64)
     Ks[:, :2, :2] /= scale
     Ks[:, :2, 2] = (Ks[:, :2, 2] + 0.5) / scale - 0.5
-    z, lo = sample_view_maps(np.array(mesh.triangles_center, np.float64), Ks, c2w[views], near)
-    _, hi = sample_view_maps(np.array(mesh.triangles_center, np.float64), Ks, c2w[views], far)
-    with np.errstate(invalid="ignore"):  # NaN: the view has no prior there
-        free = (z < lo).any(0)
-        supported = ((z >= lo) & (z <= hi)).any(0)
-    return np.asarray(free & ~supported)
+    centres = np.array(mesh.triangles_center, np.float64)
+    out = np.zeros(len(centres), bool)
+    for s in range(0, len(centres), CHUNK):  # (views, chunk) arrays: bounded memory on big meshes
+        z, lo = sample_view_maps(centres[s : s + CHUNK], Ks, c2w[views], near)
+        _, hi = sample_view_maps(centres[s : s + CHUNK], Ks, c2w[views], far)
+        with np.errstate(invalid="ignore"):  # NaN: the view has no prior there
+            free = (z < lo).any(0)
+            supported = ((z >= lo) & (z <= hi)).any(0)
+        out[s : s + CHUNK] = free & ~supported
+    return out
 
 
 def margins(noise: dict[str, float], floor: float, sigmas: float) -> dict[str, float]:

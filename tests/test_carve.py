@@ -10,8 +10,8 @@ from sparis.data.bundle import Bundle
 from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
 from sparis.engine.config import profile
-from sparis.mesh import carve
-from sparis.mesh.carve import free_space_faces, margins, prior_noise, splat_nearest
+from sparis.pipeline import carve
+from sparis.pipeline.carve import free_space_faces, margins, prior_noise, splat_nearest
 from sparis.pipeline.ingest import run_input
 from sparis.pipeline.priors import run_matches, run_priors
 from sparis.pipeline.reconstruct import extract_world_mesh, run_training
@@ -148,6 +148,15 @@ def test_a_noisier_kind_carves_only_beyond_its_margin():
     wide = {**TWO_PERCENT, "stereo": 0.1}
     assert free_space_faces(mesh, _wall_priors(), K, c2w, W, H, wide, 4).tolist() == [False, True]
     assert free_space_faces(mesh, _wall_priors(), K, c2w, W, H, TWO_PERCENT, 4).tolist() == [True, True]
+
+
+def test_triangles_checked_in_chunks_give_the_same_answer(monkeypatch):
+    K, c2w = _camera()
+    mesh = _triangles_at([(0.0, 0.0, z) for z in (1.0, 1.97, 1.95, 2.0, 3.0)])
+    whole = free_space_faces(mesh, _wall_priors(), K, c2w, W, H, TWO_PERCENT, 4)
+    monkeypatch.setattr(carve, "CHUNK", 2)
+    chunked = free_space_faces(mesh, _wall_priors(), K, c2w, W, H, TWO_PERCENT, 4)
+    assert whole.tolist() == chunked.tolist() == [True, False, True, False, False]
 
 
 def test_no_priors_or_no_faces_carve_nothing():
