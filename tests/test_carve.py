@@ -10,8 +10,9 @@ from sparis.data.bundle import Bundle
 from sparis.data.importers import load_dataset
 from sparis.data.sampling import SamplingConfig
 from sparis.engine.config import profile
+from sparis.mesh.fusion import splat_depths
 from sparis.pipeline import carve
-from sparis.pipeline.carve import free_space_faces, margins, prior_noise, splat_nearest
+from sparis.pipeline.carve import free_space_faces, margins, prior_noise
 from sparis.pipeline.ingest import run_input
 from sparis.pipeline.priors import run_matches, run_priors
 from sparis.pipeline.reconstruct import extract_world_mesh, run_training
@@ -26,8 +27,10 @@ W, H, F = 64, 48, 50.0
 TWO_PERCENT = margins({}, floor=0.02, sigmas=3.0)  # every kind
 
 
-def test_splat_nearest_keeps_the_smaller_depth_where_squares_overlap():
-    out = splat_nearest(np.array([[10.0, 10.0], [12.0, 10.0]]), np.array([3.0, 2.0]), 20, 16, radius=1)
+def test_splat_smallest_keeps_the_smaller_depth_where_squares_overlap():
+    out = splat_depths(
+        np.array([[10.0, 10.0], [12.0, 10.0]]), np.array([3.0, 2.0]), 20, 16, radius=1, smallest=True
+    )
     assert out[10, 9] == 3.0  # only the first square
     assert out[10, 11] == 2.0  # both squares: the nearer depth wins
     assert out[10, 13] == 2.0

@@ -12,22 +12,33 @@ from skimage.measure import marching_cubes
 
 
 def splat_depths(
-    pixels: np.ndarray, depths: np.ndarray, width: int, height: int, radius: int = 2
+    pixels: np.ndarray,
+    depths: np.ndarray,
+    width: int,
+    height: int,
+    radius: int = 2,
+    smallest: bool = False,
 ) -> np.ndarray:
     """Sparse z-depths at ``(N, 2)`` pixels (x, y; centres at integers) -> an ``(H, W)`` map, NaN where
-    unknown; each depth fills a ``(2 r + 1)^2`` square (the nearest sample wins where squares overlap)."""
-    out = np.full((height, width), np.nan, np.float32)
+    unknown; each depth fills a ``(2 r + 1)^2`` square. Where squares overlap the sample nearest the
+    pixel wins, or with ``smallest`` the smallest depth (what a view saw at least that far)."""
+    out = np.full((height, width), np.inf if smallest else np.nan, np.float32)
     best = np.full((height, width), np.inf, np.float32)
     cx, cy = np.round(pixels[:, 0]).astype(int), np.round(pixels[:, 1]).astype(int)
     for dy in range(-radius, radius + 1):
         for dx in range(-radius, radius + 1):
             x, y = cx + dx, cy + dy
             ok = (x >= 0) & (x < width) & (y >= 0) & (y < height)
+            xs, ys, d = x[ok], y[ok], depths[ok].astype(np.float32)
+            if smallest:
+                np.minimum.at(out, (ys, xs), d)
+                continue
             dist = float(dx * dx + dy * dy)
-            xs, ys, d = x[ok], y[ok], depths[ok]
             closer = dist < best[ys, xs]
             out[ys[closer], xs[closer]] = d[closer]
             best[ys[closer], xs[closer]] = dist
+    if smallest:
+        out[np.isinf(out)] = np.nan
     return out
 
 

@@ -17,6 +17,7 @@ from collections.abc import Sequence
 import numpy as np
 import trimesh
 
+from sparis.mesh.fusion import splat_depths
 from sparis.metrics.visibility import hit_map
 from sparis.priors.codec import PriorSet
 from sparis.priors.planes import sample_view_maps
@@ -25,20 +26,6 @@ MAX_WIDTH = 640  #: depth maps are kept at an integer downscale at most this wid
 NOISE_STRIDE = 4  #: :func:`prior_noise` casts every so many pixels' rays
 MIN_NOISE_SAMPLES = 50  #: a kind with fewer samples keeps the floor margin
 CHUNK = 65536  #: triangles checked at a time
-
-
-def splat_nearest(pixels: np.ndarray, depths: np.ndarray, width: int, height: int, radius: int) -> np.ndarray:
-    """Sparse z-depths at ``(N, 2)`` pixels (x, y; centres at integers) -> an ``(H, W)`` map, NaN where
-    unknown; each depth fills a ``(2 r + 1)^2`` square and the smallest depth wins where squares overlap."""
-    out = np.full((height, width), np.inf, np.float32)
-    cx, cy = np.round(pixels[:, 0]).astype(int), np.round(pixels[:, 1]).astype(int)
-    for dy in range(-radius, radius + 1):
-        for dx in range(-radius, radius + 1):
-            x, y = cx + dx, cy + dy
-            ok = (x >= 0) & (x < width) & (y >= 0) & (y < height)
-            np.minimum.at(out, (y[ok], x[ok]), depths[ok].astype(np.float32))
-    out[np.isinf(out)] = np.nan
-    return out
 
 
 KINDS = ("triangulated", "plane", "stereo")
@@ -91,7 +78,7 @@ def seen_limits(
 ) -> np.ndarray:
     """``(len(views), H // scale, W // scale)``: every prior depth D of kind k gives ``D (1 + side *
     margins[k])`` (``side`` -1: how far the view saw free space; +1: how far its surface may lie),
-    splatted by :func:`splat_nearest` at ``1 / scale`` resolution (``radius`` in those pixels); NaN
+    splatted by ``splat_depths(smallest=True)`` at ``1 / scale`` resolution (``radius`` in those pixels); NaN
     where a view has no prior."""
     w, h = width // scale, height // scale
     maps = np.full((len(views), h, w), np.nan, np.float32)
@@ -100,7 +87,7 @@ def seen_limits(
         if kinds:
             pixel = np.concatenate([p for p, _ in kinds.values()])
             limit = np.concatenate([d * (1.0 + side * margins[k]) for k, (_, d) in kinds.items()])
-            maps[i] = splat_nearest((pixel + 0.5) / scale - 0.5, limit, w, h, radius)
+            maps[i] = splat_depths((pixel + 0.5) / scale - 0.5, limit, w, h, radius, smallest=True)
     return maps
 
 
