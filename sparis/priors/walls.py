@@ -38,23 +38,68 @@ class WallConfig:
     certainty: float = 0.25  #: the painted cells' certainty
 
 
-def floor_plane(planes: np.ndarray, c2w: np.ndarray, config: WallConfig) -> np.ndarray | None:
-    """The floor among the scene ``planes`` ``(P, 5)`` (``n . X = d``, inliers): the one with most
+def floor_index(planes: np.ndarray, c2w: np.ndarray, config: WallConfig) -> int | None:
+    """Which of the scene ``planes`` ``(P, 5)`` (``n . X = d``, inliers) is the floor: the one with most
     inliers whose normal is within ``max_floor_deg`` of the cameras' up (their mean -y axis, ``c2w
-    (V, 4, 4)``) and below every camera. Returns ``(4,)`` ``(n, d)`` with ``n`` pointing up, or None."""
+    (V, 4, 4)``) and below every camera; None when none is."""
     up = -c2w[:, :3, 1].mean(0)
     up = up / max(float(np.linalg.norm(up)), 1e-12)
     best = None
-    for row in planes:
+    for i, row in enumerate(planes):
         n, d = row[:3], row[3]
         cos = float(n @ up)
         if abs(cos) < np.cos(np.deg2rad(config.max_floor_deg)):
             continue
         s = np.sign(cos)
         heights = c2w[:, :3, 3] @ (s * n) - s * d
-        if (heights >= config.min_height_m).all() and (best is None or row[4] > best[4]):
-            best = np.concatenate([s * n, [s * d, row[4]]])
-    return None if best is None else best[:4]
+        if (heights >= config.min_height_m).all() and (best is None or row[4] > planes[best, 4]):
+            best = i
+    return best
+
+
+def floor_plane(planes: np.ndarray, c2w: np.ndarray, config: WallConfig) -> np.ndarray | None:
+    """The floor (:func:`floor_index`) as ``(4,)`` ``(n, d)`` with ``n`` pointing up, or None."""
+    i = floor_index(planes, c2w, config)
+    if i is None:
+        return None
+    up = -c2w[:, :3, 1].mean(0)
+    s = np.sign(float(planes[i, :3] @ up))
+    return np.concatenate([s * planes[i, :3], [s * planes[i, 3]]])
+
+
+def below_floor(
+    pl: PlanePriors, K: np.ndarray, c2w: np.ndarray, floor: np.ndarray, margin: float
+) -> np.ndarray:
+    """``(Q,)`` which of a view's plane priors ``pl`` (camera ``K``, ``c2w``) lie beyond the ``floor``
+    ``(4,)`` along their rays by more than ``margin`` (a fraction of the floor's depth there): nothing
+    a camera sees lies under the floor."""
+    rays = _camera_rays(K, pl.pixel)
+    dot = rays @ (c2w[:3, :3].T @ floor[:3])
+    z = (floor[3] - floor[:3] @ c2w[:3, 3]) / np.where(np.abs(dot) > 1e-9, dot, 1e-9)
+    return (z > 0) & (pl.depth > z * (1 + margin))
+
+
+def drop_below_floor(
+    planes: dict[int, PlanePriors],
+    K: np.ndarray,
+    c2w: np.ndarray,
+    floor: np.ndarray,
+    margin: float,
+    share: float,
+) -> dict[int, PlanePriors]:
+    """Each view's plane priors without the regions of which more than ``share`` lie under the floor
+    (:func:`below_floor`; a plane fitted to a few priors, tilted through the floor) and without the
+    under-floor priors of the rest. ``K`` ``(V, 3, 3)``, ``c2w`` ``(V, 4, 4)``: all views."""
+    out = {}
+    for v, pl in planes.items():
+        below = below_floor(pl, K[v], c2w[v], floor, margin)
+        keep = ~below
+        for label in np.unique(pl.region[below]):
+            mine = pl.region == label
+            if below[mine].mean() > share:
+                keep &= ~mine
+        out[v] = pl if keep.all() else pl.subset(keep)
+    return out
 
 
 def floor_cells(

@@ -7,7 +7,16 @@ the floor at pixel row 32 + 50 * 1.41 / 3 = 55.5: exactly the edge between cell 
 
 import numpy as np
 
-from sparis.priors.walls import WALL_LABEL, WallConfig, floor_line_rows, floor_plane, paint_walls
+from sparis.priors.planes import PlanePriors
+from sparis.priors.walls import (
+    WALL_LABEL,
+    WallConfig,
+    below_floor,
+    drop_below_floor,
+    floor_line_rows,
+    floor_plane,
+    paint_walls,
+)
 
 K = np.array([[50.0, 0, 48], [0, 50.0, 32], [0, 0, 1]])
 C2W = np.eye(4)
@@ -97,3 +106,31 @@ def test_the_wall_stands_on_the_floor_line_the_image_shows_not_on_the_cells_edge
     out = paint_walls(*args, _wall_over_floor(60))
     assert len(out.depth) == 7 * 12
     np.testing.assert_allclose(out.depth, 50 * 1.41 / (59.5 - 32), rtol=1e-6)  # float32 depths
+
+
+def _plane_priors(pixel, depth, region):
+    n = len(depth)
+    return PlanePriors(
+        np.asarray(pixel, np.float32), np.asarray(depth, np.float32), np.ones(n, np.float32),
+        np.asarray(region, np.int64), len(set(region)),
+    )  # fmt: skip
+
+
+def test_priors_beyond_the_floor_along_their_rays_lie_under_it():
+    # pixel row 57 sees the floor at z = 1.41 * 50 / 25 = 2.82; row 20 looks above the horizon
+    pixel = [[48, 57], [48, 57], [10, 57], [48, 20]]
+    pl = _plane_priors(pixel, [2.82 * 1.04, 2.82 * 1.10, 3.5, 50.0], [0] * 4)
+    assert below_floor(pl, K, C2W, FLOOR, 0.05).tolist() == [False, True, True, False]
+
+
+def test_regions_mostly_under_the_floor_go_and_the_rest_lose_their_under_floor_priors():
+    # region 1: 2 of its 3 priors under the floor (a plane tilted through it): all go; region 2: 1 of
+    # 10 (10 %, under the share of 20 %): only that one goes; view 1 has nothing under the floor
+    px = [[48, 57]] * 13
+    z = [2.82 * 1.2] * 2 + [2.0] + [2.82 * 1.2] + [2.0] * 9
+    planes = {0: _plane_priors(px, z, [1] * 3 + [2] * 10), 1: _plane_priors(px[:2], [1.0, 2.0], [5, 5])}
+    Ks, c2ws = np.stack([K, K]), np.stack([C2W, C2W])
+    out = drop_below_floor(planes, Ks, c2ws, FLOOR, margin=0.05, share=0.2)
+    assert out[0].region.tolist() == [2] * 9 and out[0].regions == 1
+    np.testing.assert_allclose(out[0].depth, 2.0)
+    assert out[1] is planes[1]
