@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from sparis.priors.planes import (
@@ -31,7 +32,14 @@ from sparis.priors.planes import (
     seen_depth,
     textured_cells,
 )
-from sparis.priors.walls import WallConfig, floor_cells, floor_plane, paint_walls
+from sparis.priors.walls import (
+    WallConfig,
+    drop_below_floor,
+    floor_cells,
+    floor_index,
+    floor_plane,
+    paint_walls,
+)
 
 #: region labels of scene planes start here (a view's own region labels are grid-cell indices, below)
 SCENE_LABEL = 1 << 40
@@ -67,6 +75,13 @@ class ScenePlaneConfig:
     #: 1-99 % range) grown by this (metres; None: anywhere): else the floor's plane, carried up into a
     #: plain wall's cells, lands behind the wall (realistic seed 8: all 609 such priors 7-47 cm deep)
     extent_margin_m: float | None = 0.05
+    #: a plain floor region holds no prior near most cells and its edge cells hold the silhouettes of
+    #: what stands on it, which outvote its few floor priors in paint_regions (the TUM cabinet: 0-3 % of
+    #: its floor cells painted); paint_floor_regions votes with the priors at least this many cells
+    #: inside a region, on the floor by distance alone (None: off; needs region_colour)
+    floor_core_cells: int | None = 2
+    floor_min_priors: int = 6  #: ... when at least this many of them lie on the floor ...
+    floor_min_share: float = 0.6  #: ... and this share of them
     #: plain colour regions raised as walls from their floor line (sparis.priors.walls; None: off;
     #: needs region_colour)
     walls: WallConfig | None = field(default_factory=WallConfig)
@@ -222,6 +237,12 @@ def _cells(pl: PlanePriors, h: int, w: int, stride: int) -> np.ndarray:
     return _cell_map(pl, h, w, stride) >= 0
 
 
+def _cell_rows(pl: PlanePriors, h: int, w: int, stride: int) -> tuple[np.ndarray, np.ndarray]:
+    """The ``(row, col)`` grid cell of each of ``pl``'s priors (for indexing ``(h, w)`` maps)."""
+    rows = np.clip((pl.pixel[:, 1] // stride).astype(np.int64), 0, h - 1)
+    return rows, np.clip((pl.pixel[:, 0] // stride).astype(np.int64), 0, w - 1)
+
+
 def _on_planes(
     pixel: np.ndarray,
     depth: np.ndarray,
@@ -373,6 +394,129 @@ def paint_regions(
     )
 
 
+def region_cores(labels: np.ndarray, cells: int) -> np.ndarray:
+    """``(h, w)`` each cell's label where every cell within ``cells`` (Chebyshev) shares it, else -1."""
+    h, w = labels.shape
+    pad = np.pad(labels, cells, constant_values=-1)
+    same = labels >= 0
+    for dy in range(2 * cells + 1):
+        for dx in range(2 * cells + 1):
+            same &= pad[dy : dy + h, dx : dx + w] == labels
+    return np.where(same, labels, -1)
+
+
+def paint_floor_regions(
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    certainty: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    planes: np.ndarray,
+    floor: int,
+    labels: np.ndarray,
+    stride: int,
+    config: ScenePlaneConfig,
+    taken: np.ndarray,
+) -> PlanePriors:
+    """Whole colour regions onto the floor plane (``planes[floor]``) where the priors inside them say
+    so: a plain floor gives the matcher and stereo little but it is one plane, and it lies beneath
+    everything, so a region whose inner priors lie on it is floor up to the objects' silhouettes.
+
+    A region with no more than half its cells ``taken`` takes the floor when, of the prior points
+    (``pixel`` ``(N, 2)``, z ``depth`` ``(N,)``, ``certainty`` ``(N,)``: those the view sees) in its
+    cells at least ``floor_core_cells`` inside it (:func:`region_cores`), at least ``floor_min_priors``
+    lie within ``inlier_rel`` of their depth from the floor and they are ``floor_min_share`` of them.
+    Its free cells whose rays meet the floor in front of the camera get that depth. The plane test is
+    distance alone: the floor's few priors have their nearest neighbours on the objects standing on
+    it, so their local normals (:func:`_on_planes`) are wrong. Region labels as :func:`paint_regions`.
+    """
+    h, w = labels.shape
+    core_cells = config.floor_core_cells
+    if core_cells is None or not len(depth):
+        return PlanePriors.empty()
+    n, d = planes[floor, :3], planes[floor, 3]
+    rot, origin = c2w[:3, :3], c2w[:3, 3]
+    world = (_camera_rays(K, pixel) * depth[:, None]) @ rot.T + origin
+    on = np.abs(world @ n - d) < config.inlier_rel * depth
+    cu = np.clip((pixel[:, 0] // stride).astype(int), 0, w - 1)
+    cv = np.clip((pixel[:, 1] // stride).astype(int), 0, h - 1)
+    core = region_cores(labels, core_cells)[cv, cu]
+    size = int(labels.max()) + 1 if (labels >= 0).any() else 0
+    inside = np.bincount(core[core >= 0], minlength=size)
+    votes = np.bincount(core[(core >= 0) & on], minlength=size)
+    centres = cell_centres(h, w, stride)
+    rays = _camera_rays(K, centres)
+    dot = rays @ (rot.T @ n)
+    z = (d - n @ origin) / np.where(np.abs(dot) > 1e-9, dot, 1e-9)
+    meets = (z > 0) & (np.abs(dot) / np.linalg.norm(rays, axis=1) >= config.min_cos)
+    flat, free = labels.ravel(), ~taken.ravel()
+    out_px, out_z, out_c, out_r = [], [], [], []
+    for region in np.flatnonzero(
+        (votes >= config.floor_min_priors) & (votes >= config.floor_min_share * np.maximum(inside, 1))
+    ):
+        cells = flat == region
+        if free[cells].mean() < 0.5:
+            continue
+        ok = np.flatnonzero(cells & free & meets)
+        if not len(ok):
+            continue
+        mine = (core == region) & on
+        out_px.append(centres[ok])
+        out_z.append(z[ok])
+        out_c.append(np.full(len(ok), config.certainty * np.median(certainty[mine])))
+        out_r.append(np.full(len(ok), SCENE_LABEL + (floor + 1) * h * w + int(region), np.int64))
+    if not out_px:
+        return PlanePriors.empty()
+    return PlanePriors(
+        np.concatenate(out_px).astype(np.float32),
+        np.concatenate(out_z).astype(np.float32),
+        np.concatenate(out_c).astype(np.float32),
+        np.concatenate(out_r),
+        len(out_px),
+    )
+
+
+def nearest_depth(
+    points: np.ndarray, K: np.ndarray, c2w: np.ndarray, shape: tuple[int, int], stride: int, radius: int
+) -> np.ndarray:
+    """``(h, w)`` the nearest z-depth of the world ``points`` ``(N, 3)`` in each grid cell of one camera
+    (``K`` ``(3, 3)``, ``c2w`` ``(4, 4)``, image ``shape`` ``(H, W)``), each point covering the cells
+    within ``radius`` of its own (inf: none)."""
+    h, w = shape[0] // stride, shape[1] // stride
+    cam = (points - c2w[:3, 3]) @ c2w[:3, :3]
+    front = cam[:, 2] > 1e-6
+    uv = (cam[front] / cam[front, 2:]) @ K.T
+    col, row = np.floor(uv[:, 0] / stride).astype(np.int64), np.floor(uv[:, 1] / stride).astype(np.int64)
+    inside = (col >= 0) & (col < w) & (row >= 0) & (row < h)
+    out = np.full((h, w), np.inf)
+    np.minimum.at(out, (row[inside], col[inside]), cam[front, 2][inside])
+    return ndimage.minimum_filter(out, size=2 * radius + 1, mode="nearest") if radius else out
+
+
+def not_hidden(
+    pixel: np.ndarray,
+    depth: np.ndarray,
+    hiders: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    shape: tuple[int, int],
+    stride: int,
+    margin: float,
+) -> np.ndarray:
+    """``(N,)`` which of one camera's points (``pixel`` ``(N, 2)``, z ``depth`` ``(N,)``) lie no more
+    than ``margin`` (a fraction) behind the nearest of the world points ``hiders`` ``(M, 3)`` in their
+    grid cell or the cells around it (:func:`nearest_depth`)."""
+    h, w = shape[0] // stride, shape[1] // stride
+    near = nearest_depth(hiders, K, c2w, shape, stride, 1)
+    col = np.clip((pixel[:, 0] // stride).astype(np.int64), 0, w - 1)
+    row = np.clip((pixel[:, 1] // stride).astype(np.int64), 0, h - 1)
+    return depth <= near[row, col] * (1 + margin)
+
+
+def _world(pl: PlanePriors, K: np.ndarray, c2w: np.ndarray) -> np.ndarray:
+    return (_camera_rays(K, pl.pixel) * pl.depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
+
+
 def add_scene_planes(
     planes: dict[int, PlanePriors],
     priors: list,
@@ -386,6 +530,12 @@ def add_scene_planes(
 ) -> tuple[dict[int, PlanePriors], np.ndarray]:
     """Every view's plane priors with the scene planes painted into the cells they leave, after the
     free-space check of :func:`~sparis.priors.planes.drop_free_space_regions`.
+
+    Two passes. The first paints, per view, the scene planes near its priors, whole colour regions
+    onto their priors' plane, and walls on the floor line. The second paints plain floor regions
+    (:func:`paint_floor_regions`) with the votes of the priors no plane prior of any view hides (a
+    cabinet face plain in this view is painted in another, and hides the floor behind it), then
+    raises walls again on the floor found so: where a region could be either, the wall wins.
 
     Args:
         planes: view -> its plane priors so far; priors: the views'
@@ -409,45 +559,74 @@ def add_scene_planes(
     certainty = np.concatenate([p.certainty for p in with_priors])
     found = find_scene_planes(world_all, depth, normals_all, directions, config)
     extents = plane_extents(world_all, depth, normals_all, found, directions, config)
-    floor = floor_plane(found, c2w[[p.view for p in with_priors]], config.walls) if config.walls else None
+    cams = c2w[[p.view for p in with_priors]]
+    floor = floor_plane(found, cams, config.walls) if config.walls else None
+    floor_at = floor_index(found, cams, config.walls or WallConfig())
     s = plane_config.stride
     h, w = shape[0] // s, shape[1] // s
-    painted = {}
+    margin, share = plane_config.free_margin, plane_config.max_free_fraction
+
+    def clean(d: dict[int, PlanePriors], seen: np.ndarray) -> dict[int, PlanePriors]:
+        d = {v: pl for v, pl in d.items() if len(pl.depth)}
+        if floor is not None:
+            d = drop_below_floor(d, K, c2w, floor, margin, share)
+        return drop_free_space_regions(d, K, c2w, seen, plane_config)
+
+    if floor is not None:  # a plane under the floor makes the floor itself look free below
+        planes = drop_below_floor(planes, K, c2w, floor, margin, share)
+
+    def inside_extents(pl: PlanePriors, v: int) -> PlanePriors:
+        if config.extent_margin_m is None or not len(pl.depth):
+            return pl
+        return pl.subset(within_extents(pl, K[v], c2w[v], extents, directions, h * w))
+
+    def walls(v: int, labels: np.ndarray, floor_priors: PlanePriors, taken: np.ndarray) -> PlanePriors:
+        if config.walls is None or floor is None:
+            return PlanePriors.empty()
+        on_floor = floor_cells(floor_priors, K[v], c2w[v], floor, shape, s, config.walls)
+        image = images[v] if images is not None else None
+        return paint_walls(labels, on_floor, taken, K[v], c2w[v], floor, directions, s, config.walls, image)
+
+    painted, regions, seen_points = {}, {}, {}
     for p in with_priors:
-        taken = _cells(planes[p.view], h, w, s) if p.view in planes else np.zeros((h, w), bool)
+        v = p.view
+        taken = _cells(planes[v], h, w, s) if v in planes else np.zeros((h, w), bool)
         # every view's priors that this view sees: a floor prior of one view supports the floor in all
-        idx, px, z = visible_points(
-            world_all, K[p.view], c2w[p.view], shape, config.zbuffer_px, config.zbuffer_rel
-        )
-        args = (px, z, normals_all[idx], certainty[idx], K[p.view], c2w[p.view], found)
+        idx, px, z = visible_points(world_all, K[v], c2w[v], shape, config.zbuffer_px, config.zbuffer_rel)
+        seen_points[v] = (idx, px, z)
+        args = (px, z, normals_all[idx], certainty[idx], K[v], c2w[v], found)
         new = paint_scene_planes(*args, shape, s, config, taken)
-        labels, image = None, images[p.view] if images is not None else None
+        image = images[v] if images is not None else None
         if config.region_colour is not None and image is not None:
-            labels = colour_regions(image, s, config.region_colour, config.region_min_cells, plane_config)
-            new = merge_planes(new, paint_regions(*args, labels, s, config, taken | _cells(new, h, w, s)))
-        if config.extent_margin_m is not None and len(new.depth):
-            new = new.subset(within_extents(new, K[p.view], c2w[p.view], extents, directions, h * w))
-        if config.walls is not None and floor is not None and labels is not None:
-            mine = merge_planes(planes.get(p.view), new)
-            on_floor = floor_cells(mine, K[p.view], c2w[p.view], floor, shape, s, config.walls)
-            taken_now = taken | _cells(new, h, w, s)
-            walls = paint_walls(
-                labels,
-                on_floor,
-                taken_now,
-                K[p.view],
-                c2w[p.view],
-                floor,
-                directions,
-                s,
-                config.walls,
-                image,
-            )
-            new = merge_planes(new, walls)
-        if len(new.depth):
-            painted[p.view] = new
+            regions[v] = colour_regions(image, s, config.region_colour, config.region_min_cells, plane_config)
+            new = merge_planes(new, paint_regions(*args, regions[v], s, config, taken | _cells(new, h, w, s)))
+        new = inside_extents(new, v)
+        if v in regions:
+            mine = merge_planes(planes.get(v), new)
+            new = merge_planes(new, walls(v, regions[v], mine, taken | _cells(new, h, w, s)))
+        painted[v] = new
     seen = seen_depth(priors, planes, len(K), shape, s)
+    kept = clean(painted, seen)
+    added = {}
+    if floor_at is not None and config.floor_core_cells is not None and regions:
+        hiders = np.concatenate(
+            [_world(pl, K[v], c2w[v]) for d in (planes, kept) for v, pl in d.items() if len(pl.depth)]
+            or [np.zeros((0, 3))]
+        )
+        for v, labels in regions.items():
+            idx, px, z = seen_points[v]
+            shown = not_hidden(px, z, hiders, K[v], c2w[v], shape, s, config.zbuffer_rel)
+            mine = merge_planes(planes.get(v), kept.get(v, PlanePriors.empty()))
+            taken = _cells(mine, h, w, s)
+            floor_args = (px[shown], z[shown], certainty[idx][shown], K[v], c2w[v], found, floor_at)
+            floors = inside_extents(paint_floor_regions(*floor_args, labels, s, config, taken), v)
+            if not len(floors.depth):
+                continue
+            more = walls(v, labels, merge_planes(mine, floors), taken)
+            floors = floors.subset(~_cells(more, h, w, s)[_cell_rows(floors, h, w, s)])
+            added[v] = merge_planes(more, floors)
     out = dict(planes)
-    for v, pl in drop_free_space_regions(painted, K, c2w, seen, plane_config).items():
-        out[v] = merge_planes(out.get(v), pl)
+    for d in (kept, clean(added, seen)):
+        for v, pl in d.items():
+            out[v] = merge_planes(out.get(v), pl)
     return out, found
