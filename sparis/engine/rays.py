@@ -101,7 +101,7 @@ class RaySampler:
         if pri is not None and len(pri.depth) and prior_rays > 0:
             self._add_priors(batch, view, pri, prior_rays)
         plane = self.planes.get(view)
-        if plane is not None and plane_rays > 0:
+        if plane is not None and len(plane.depth) and plane_rays > 0:
             sel = self.rng.integers(0, len(plane.depth), plane_rays)
             group = self._rays(view, torch.as_tensor(plane.pixel[sel], device=self.device), prior=True)
             batch.groups[Group.PLANE] = group
