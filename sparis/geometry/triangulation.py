@@ -113,6 +113,31 @@ def triangulation_angle(
     return torch.acos((a * b).sum(-1).clamp(-1.0, 1.0))
 
 
+def relative_depth_error(
+    angle: torch.Tensor,
+    dist_ref: torch.Tensor,
+    dist_src: torch.Tensor,
+    focal_src: torch.Tensor | float,
+    pixel_noise: float,
+) -> torch.Tensor:
+    """Expected relative error of a two-view depth from ``pixel_noise`` px of noise in the source pixel.
+
+    The source ray turns by ``pixel_noise / focal_src`` radians, so at the point it moves sideways by
+    ``dist_src`` times that; the intersection slides along the reference ray by that over ``sin(angle)``.
+    Relative to the reference distance: ``pixel_noise * dist_src / (focal_src * dist_ref * sin(angle))``
+    (a z-depth along the same ray has the same relative error).
+
+    Args:
+        angle: ``(..., N)`` triangulation angles, radians; dist_ref, dist_src: ``(..., N)`` distances of
+            the points from the two camera centres; focal_src: the source focal length, pixels.
+    Returns:
+        ``(..., N)`` fractions of the depth; ``inf`` for parallel rays.
+    """
+    sin = torch.sin(angle).abs()
+    err = pixel_noise * dist_src / (focal_src * dist_ref * sin)
+    return torch.where(sin > 0, err, torch.full_like(err, float("inf")))
+
+
 def triangulate_rays(
     origins: torch.Tensor, dirs: torch.Tensor, point: torch.Tensor, count: int
 ) -> tuple[torch.Tensor, torch.Tensor]:

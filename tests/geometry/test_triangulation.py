@@ -9,6 +9,7 @@ from sparis.geometry.camera import camera_rays, project
 from sparis.geometry.transforms import look_at
 from sparis.geometry.triangulation import (
     projection_matrix,
+    relative_depth_error,
     triangulate_dlt,
     triangulate_midpoint,
     triangulate_rays,
@@ -150,3 +151,28 @@ def test_rays_least_squares_equals_midpoint_for_two_rays():
     X, ok = triangulate_rays(torch.cat([o1, o2]), torch.cat([d1, d2]), point, 50)
     assert ok.all()
     torch.testing.assert_close(X, mid.points)
+
+
+def test_relative_depth_error_hand_worked():
+    # 90 degrees, equal distances: one pixel of 500 px focal is 1/500 of the depth; 30 degrees, the source
+    # twice as far, half a pixel at 400 px: 0.5 * 4 / (400 * 2 * 0.5) = 0.005; parallel rays: infinite
+    err = relative_depth_error(t(math.pi / 2, math.pi / 6, 0.0), t(2, 2, 2), t(2, 4, 2), 500.0, 1.0)
+    assert err[0].item() == pytest.approx(0.002)
+    assert relative_depth_error(t(math.pi / 6), t(2), t(4), 400.0, 0.5).item() == pytest.approx(0.005)
+    assert math.isinf(err[2].item())
+
+
+def test_relative_depth_error_predicts_a_pixel_shift_along_the_epipolar_line():
+    # all at the same height: the epipolar plane is horizontal, so a source pixel moved 1 px in x slides
+    # the triangulated point along the reference ray by the predicted amount (first order)
+    X = t(0.1, 3.0, 1.0)[None]
+    c2w_r, c2w_s = look_at(t(0, 0, 1), X[0], UP), look_at(t(0.3, 0, 1), X[0], UP)
+    x_r, _ = project(K, c2w_r, X)
+    x_s, _ = project(K, c2w_s, X)
+    base = triangulate_midpoint(*camera_rays(K, c2w_r, x_r), *camera_rays(K, c2w_s, x_s))
+    moved = triangulate_midpoint(*camera_rays(K, c2w_r, x_r), *camera_rays(K, c2w_s, x_s + t(1.0, 0.0)))
+    observed = abs(moved.depth_ref.item() - base.depth_ref.item()) / base.depth_ref.item()
+    angle = triangulation_angle(X, c2w_r[:3, 3], c2w_s[:3, 3])
+    dist_ref, dist_src = (X - c2w_r[:3, 3]).norm(dim=-1), (X - c2w_s[:3, 3]).norm(dim=-1)
+    predicted = relative_depth_error(angle, dist_ref, dist_src, 500.0, 1.0).item()
+    assert observed == pytest.approx(predicted, rel=0.05)
