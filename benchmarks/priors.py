@@ -6,7 +6,8 @@
   20 views each), through the job's own stages (input, sampling, matches, priors with the default
   options); each view's priors against its true depth (the toys' exact depth, the cabinet's sensor):
   median and p90 error (metres, relative), within 5 cm and within 5 %; targets of issue #22: median
-  under 2 cm, >= 85 % within 5 cm, >= 500 priors per view.
+  under 2 cm, >= 85 % within 5 cm, >= 500 priors per view; the triangulated priors' accuracy split by
+  their triangulation angle (``accuracy_by_angle_deg``).
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
 or ``python -m benchmarks.priors --captured [--only cabinet]``. Prints one JSON document.
@@ -30,13 +31,16 @@ from sparis.priors.matching import MatcherConfig
 
 CAPTURED = [("realistic", 7), ("realistic", 8), ("realistic", 9), ("cabinet", 0)]
 CAPTURED_TARGETS = {"median_m": 0.02, "within_5cm": 0.85, "min_prior_pixels": 500}
+#: triangulation angles (degrees) the triangulated priors' accuracy is split by: a pixel of match
+#: noise is a depth error of about 1 / (focal x sin(angle))
+ANGLE_EDGES = (0.0, 2.0, 4.0, 8.0, 15.0, 180.0)
 
 
 def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     """One captured scene through the job's stages up to the priors; their accuracy per view."""
     from benchmarks.scenes import cabinet_scene, pose_errors, toy_scene, true_depth
     from sparis.data.bundle import Bundle
-    from sparis.metrics.depth import sample_accuracy
+    from sparis.metrics.depth import accuracy_by, sample_accuracy
     from sparis.pipeline.options import parse_options
     from sparis.pipeline.run import configs
     from sparis.pipeline.stages import NAMES, STAGES, StageContext
@@ -61,6 +65,12 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     per_view, pooled = sample_accuracy(
         {v: (p.pixel, p.depth) for v, p in views_priors.items()},
         {v: truth[names[v]] for v in views_priors if names[v] in truth},
+    )
+    by_angle = accuracy_by(
+        {v: (p.pixel, p.depth) for v, p in views_priors.items()},
+        {v: truth[names[v]] for v in views_priors if names[v] in truth},
+        {v: p.angle_deg for v, p in views_priors.items()},
+        ANGLE_EDGES,
     )
     # plane priors (from normal maps fitted to the priors where the input has none): one per grid cell
     _, plane_pooled = sample_accuracy(
@@ -92,6 +102,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "min_prior_pixels": min(counts) if counts else 0,
         "median_prior_pixels": float(statistics.median(counts)) if counts else 0.0,
         "accuracy": pooled,
+        "accuracy_by_angle_deg": by_angle,
         "plane_accuracy": plane_pooled,
         "plane_views": len(stored.plane),
         "stereo_accuracy": stereo_pooled,

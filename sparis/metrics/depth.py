@@ -7,6 +7,7 @@ GT depth is 0 or not finite (a sensor hole) is not counted.
 
 from __future__ import annotations
 
+import itertools
 from typing import Any
 
 import numpy as np
@@ -71,3 +72,29 @@ def sample_accuracy(
     if not pooled_abs:
         return per_view, accuracy(np.zeros(0), np.zeros(0))
     return per_view, accuracy(np.concatenate(pooled_abs), np.concatenate(pooled_rel))
+
+
+def accuracy_by(
+    samples: dict[int, tuple[np.ndarray, np.ndarray]],
+    depth: dict[int, np.ndarray],
+    values: dict[int, np.ndarray],
+    edges: tuple[float, ...],
+) -> list[dict[str, Any]]:
+    """Pooled accuracy of depth samples (as :func:`sample_accuracy`) split by a per-sample value
+    ``{view: (N,)}`` into the bins ``[edges[i], edges[i + 1])``; one row per bin, with its edges."""
+    errs, rels, vals = [], [], []
+    for view, (pixel, z) in samples.items():
+        if view not in depth:
+            continue
+        gt = depth_at(pixel, depth[view])
+        valid = np.isfinite(gt) & (gt > 0) & np.isfinite(z)
+        a, r = depth_errors(z, gt)
+        errs.append(a)
+        rels.append(r)
+        vals.append(np.asarray(values[view], np.float64)[valid])
+    a, r, v = (np.concatenate(x) if x else np.zeros(0) for x in (errs, rels, vals))
+    rows = []
+    for lo, hi in itertools.pairwise(edges):
+        inside = (v >= lo) & (v < hi)
+        rows.append({"from": lo, "to": hi, **accuracy(a[inside], r[inside])})
+    return rows

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sparis.metrics.depth import accuracy, depth_at, depth_errors, sample_accuracy
+from sparis.metrics.depth import accuracy, accuracy_by, depth_at, depth_errors, sample_accuracy
 
 
 def test_depth_at_takes_the_nearest_pixel_and_zero_outside():
@@ -35,3 +35,18 @@ def test_sample_accuracy_pools_views_and_leaves_out_views_without_a_map():
     assert set(per_view) == {0, 1}
     assert per_view[0]["within_5cm"] == 0.5 and per_view[1]["median_m"] == pytest.approx(0.01)
     assert pooled["count"] == 3 and pooled["median_m"] == pytest.approx(0.01)
+
+
+def test_accuracy_by_splits_the_pooled_samples_by_their_value_bins():
+    # view 0: errors 0 cm (value 1), 10 cm (value 5) and a hole (value 1: left out); view 1: 1 cm
+    # (value 3); view 2 has no map. Bins [0, 2), [2, 10): one sample at 0 cm, then 10 and 1 cm.
+    depth = {0: np.array([[2.0, 2.0], [0.0, 2.0]]), 1: np.full((2, 2), 1.0)}
+    samples = {
+        0: (np.array([[0.0, 0.0], [1.0, 1.0], [0.0, 1.0]]), np.array([2.0, 2.1, 3.0])),
+        1: (np.array([[1.0, 0.0]]), np.array([1.01])),
+        2: (np.array([[0.0, 0.0]]), np.array([9.0])),
+    }
+    values = {0: np.array([1.0, 5.0, 1.0]), 1: np.array([3.0]), 2: np.array([1.0])}
+    low, high = accuracy_by(samples, depth, values, (0.0, 2.0, 10.0))
+    assert (low["from"], low["to"], low["count"], low["median_m"]) == (0.0, 2.0, 1, 0.0)
+    assert high["count"] == 2 and high["within_5cm"] == 0.5 and high["p90_m"] == pytest.approx(0.091)
