@@ -26,6 +26,7 @@ from sparis.priors.build import (
     select_pairs,
     verify_matches,
     view_points_world,
+    weigh_by_depth_error,
 )
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
@@ -94,6 +95,7 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         points = triangulate_tracks(tracks, views, K, c2w, mv)
         priors, multiview = multiview_priors(priors, points, K, c2w, mv)
         multiview["tracks"] = len(points.centre)
+    priors, uncertain = weigh_by_depth_error(priors, K, c2w, config)
     images = {v: bundle.image(v).astype(np.float32) / np.float32(255.0) for v in views}
     stereo: dict[int, StereoPriors] = {}
     if config.stereo is not None:
@@ -132,6 +134,7 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     summary = _prior_summary(stats, pooled)
     summary["normal_source"] = normal_source
     summary["multiview"] = multiview
+    summary["uncertain_dropped"] = uncertain
     summary["plane_prior_pixels"] = int(sum(len(p.depth) for p in planes.values()))
     summary["stereo"] = _stereo_summary(bundle, stereo)
     prior_set = PriorSet({p.view: p for p in priors}, planes, estimated, stereo=stereo)

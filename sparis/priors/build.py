@@ -15,7 +15,7 @@ from sparis.geometry.camera import backproject, camera_rays, project
 from sparis.geometry.epipolar import fundamental_from_poses, symmetric_epipolar_distance
 from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.geometry.transforms import transform_points
-from sparis.geometry.triangulation import triangulate_midpoint
+from sparis.geometry.triangulation import relative_depth_error, triangulate_midpoint
 from sparis.priors.angular import angular_score, choose_source
 from sparis.priors.geonormals import GeometryNormalConfig
 from sparis.priors.matching import Matcher, MatcherConfig, refine_subpixel
@@ -41,6 +41,13 @@ class PriorConfig:
     use_angular_filter: bool = True  #: False: the source is the view with most matches (ablation)
     min_angle_deg: float = 1.0  #: reject triangulations with rays closer to parallel than this
     max_reprojection_px: float = 1.5  #: reject triangulated points that reproject farther than this
+    pixel_noise_px: float = 1.0  #: keypoints' localisation noise, for each prior's expected depth error
+    #: drop priors whose expected relative depth error at ``pixel_noise_px`` exceeds this (small
+    #: triangulation angles at far depths; :func:`expected_depth_error`); None keeps all
+    max_depth_error: float | None = None
+    #: scale each prior's certainty by ``min(1, (depth_error_scale / e)^2)`` for its expected relative
+    #: depth error ``e`` (inverse variance); None leaves the matcher's certainty
+    depth_error_scale: float | None = 0.01
     scene_bound: float = 2.0  #: reject points outside this half-size cube of the normalised frame
     #: refine the poses from the matches before triangulating (None: use the input poses as given)
     poses: PoseRefineConfig | None = field(default_factory=PoseRefineConfig)
@@ -80,7 +87,9 @@ class ViewPriors:
     pixel_src: np.ndarray  #: (N, 2) float32 matched pixels in the source view
     depth: np.ndarray  #: (N,) float32 z-depth in the reference camera, metres
     depth_src: np.ndarray  #: (N,) float32 z-depth in the source camera, metres
-    certainty: np.ndarray  #: (N,) float32
+    #: (N,) float32 the match's certainty, times the expected depth error's factor
+    #: (:func:`weigh_by_depth_error`) once the priors stage has applied it
+    certainty: np.ndarray
     weight: np.ndarray  #: (N,) float32
     angle_deg: np.ndarray  #: (N,) float32 triangulation angle
     candidates: dict[int, tuple[float, int]] = field(default_factory=dict)  #: view -> (S, H)
@@ -263,6 +272,47 @@ def _triangulate(
         angle_deg=angle.numpy()[k].astype(f32),
         candidates=candidates,
     )
+
+
+def expected_depth_error(
+    priors: ViewPriors, K: np.ndarray, c2w: np.ndarray, pixel_noise: float
+) -> np.ndarray:
+    """``(N,)`` each prior's expected relative depth error from ``pixel_noise`` px in its source pixel
+    (:func:`sparis.geometry.triangulation.relative_depth_error` at its angle; K ``(V, 3, 3)``, c2w
+    ``(V, 4, 4)`` of all views)."""
+    X = _t(view_points_world(priors, K, c2w))
+    dist_ref = (X - _t(c2w[priors.view, :3, 3])).norm(dim=-1)
+    dist_src = (X - _t(c2w[priors.source, :3, 3])).norm(dim=-1)
+    focal = math.sqrt(K[priors.source, 0, 0] * K[priors.source, 1, 1])
+    angle = torch.deg2rad(_t(priors.angle_deg))
+    return relative_depth_error(angle, dist_ref, dist_src, focal, pixel_noise).numpy()
+
+
+def weigh_by_depth_error(
+    priors: list[ViewPriors], K: np.ndarray, c2w: np.ndarray, config: PriorConfig
+) -> tuple[list[ViewPriors], int]:
+    """The priors with their expected depth error applied, and how many were dropped: those above
+    ``config.max_depth_error`` go, the rest's certainty is scaled by ``config.depth_error_scale``.
+
+    A pixel of match noise at a few degrees is several per cent of the depth: on the TUM cabinet the
+    priors under 4 degrees (half of them, the far room) lay a median 15-21 cm off."""
+    if config.max_depth_error is None and config.depth_error_scale is None:
+        return priors, 0
+    out, dropped = [], 0
+    for p in priors:
+        if not len(p.depth):
+            out.append(p)
+            continue
+        err = expected_depth_error(p, K, c2w, config.pixel_noise_px)
+        if config.depth_error_scale is not None:
+            scale = np.minimum(1.0, (config.depth_error_scale / np.maximum(err, 1e-12)) ** 2)
+            p = replace(p, certainty=(p.certainty * scale).astype(np.float32))
+        if config.max_depth_error is not None:
+            keep = err <= config.max_depth_error
+            dropped += int((~keep).sum())
+            p = p.subset(keep)
+        out.append(p)
+    return out, dropped
 
 
 def view_points_world(priors: ViewPriors, K: np.ndarray, c2w: np.ndarray) -> np.ndarray:
