@@ -62,16 +62,11 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     names = bundle.names
     stored = read_priors(bundle)
     views_priors = stored.triangulated
-    per_view, pooled = sample_accuracy(
-        {v: (p.pixel, p.depth) for v, p in views_priors.items()},
-        {v: truth[names[v]] for v in views_priors if names[v] in truth},
-    )
-    by_angle = accuracy_by(
-        {v: (p.pixel, p.depth) for v, p in views_priors.items()},
-        {v: truth[names[v]] for v in views_priors if names[v] in truth},
-        {v: p.angle_deg for v, p in views_priors.items()},
-        ANGLE_EDGES,
-    )
+    samples = {v: (p.pixel, p.depth) for v, p in views_priors.items()}
+    view_truth = {v: truth[names[v]] for v in views_priors if names[v] in truth}
+    per_view, pooled = sample_accuracy(samples, view_truth)
+    angles = {v: p.angle_deg for v, p in views_priors.items()}
+    by_angle = accuracy_by(samples, view_truth, angles, ANGLE_EDGES)
     # plane priors (from normal maps fitted to the priors where the input has none): one per grid cell
     _, plane_pooled = sample_accuracy(
         {v: (p.pixel, p.depth) for v, p in stored.plane.items()},

@@ -28,10 +28,15 @@ def depth_at(pixel: np.ndarray, depth: np.ndarray) -> np.ndarray:
     return out
 
 
+def valid_depth(pred: np.ndarray, gt: np.ndarray) -> np.ndarray:
+    """``(N,)`` which samples count: finite prediction, finite positive GT (not a sensor hole)."""
+    return np.isfinite(gt) & (gt > 0) & np.isfinite(pred)
+
+
 def depth_errors(pred: np.ndarray, gt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Absolute (metres) and relative errors ``(M,)`` of ``pred`` ``(N,)`` where ``gt`` ``(N,)`` is valid."""
     pred, gt = np.asarray(pred, np.float64), np.asarray(gt, np.float64)
-    valid = np.isfinite(gt) & (gt > 0) & np.isfinite(pred)
+    valid = valid_depth(pred, gt)
     err = np.abs(pred[valid] - gt[valid])
     return err, err / gt[valid]
 
@@ -87,11 +92,10 @@ def accuracy_by(
         if view not in depth:
             continue
         gt = depth_at(pixel, depth[view])
-        valid = np.isfinite(gt) & (gt > 0) & np.isfinite(z)
         a, r = depth_errors(z, gt)
         errs.append(a)
         rels.append(r)
-        vals.append(np.asarray(values[view], np.float64)[valid])
+        vals.append(np.asarray(values[view], np.float64)[valid_depth(np.asarray(z, np.float64), gt)])
     a, r, v = (np.concatenate(x) if x else np.zeros(0) for x in (errs, rels, vals))
     rows = []
     for lo, hi in itertools.pairwise(edges):
