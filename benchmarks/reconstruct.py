@@ -10,12 +10,15 @@ JSON document.
     python -m benchmarks.reconstruct --tiny       # the tiny scene, smoke profile (CI sanity check)
     python -m benchmarks.reconstruct --seed 8 --views 20 --only realistic   # one headline row
     python -m benchmarks.reconstruct --quick --config '{"priors.stereo.plane_stride": 0}'   # a variant
+    python -m benchmarks.reconstruct --only cabinet --train-seeds 3   # one scene, three training seeds
     python -m benchmarks.reconstruct --ablation   # the paper's Table 3 rows on realistic seed 7
     python -m benchmarks.reconstruct --scaling    # cost against views (cabinet 10/20/40) and resolution
 
 Every row is evaluated the same way (``benchmarks/scenes.py``): NeuRIS culling by the selected views'
 true cameras within the scene's depth range. Each scene runs in a spawned process, so its peak memory
-is its own.
+is its own. With ``--train-seeds N`` every row runs N times (``train.seed`` 0 to N - 1: the rays drawn
+and the fields' initialisation) and ``spread`` gives each row's F-scores, median, min and max: on the
+cabinet one seed's F is not a measurement of a change (0.445 and 0.371 at seeds 0 and 1).
 """
 
 from __future__ import annotations
@@ -161,6 +164,7 @@ def _scene(job: dict, queue) -> None:
         "views": len(names),
         "resolution": list(bundle.image_size),
         "row": job["row"],
+        "train_seed": job.get("train_seed", 0),
         **scene.evaluate(mesh, names),
         "pipeline_fscore": round(float(metrics.get("fscore", float("nan"))), 4),
         "poses": poses,
@@ -199,7 +203,42 @@ def _medians(rows: list[dict]) -> dict:
     return out
 
 
+def _spread(rows: list[dict]) -> list[dict]:
+    """Each row run under several training seeds: its F-scores by seed, their median, min and max."""
+    groups: dict[tuple, list[dict]] = {}
+    for r in rows:
+        if "fscore" in r:
+            groups.setdefault((r["scene"], r["row"]), []).append(r)
+    out = []
+    for (scene, row), runs in groups.items():
+        if len(runs) < 2:
+            continue
+        f = [r["fscore"] for r in sorted(runs, key=lambda r: r["train_seed"])]
+        out.append(
+            {"scene": scene, "row": row, "train_seeds": sorted(r["train_seed"] for r in runs), "fscores": f,
+             "median": round(statistics.median(f), 4), "min": min(f), "max": max(f)}
+        )  # fmt: skip
+    return out
+
+
+def _seeded(jobs: list[dict], seeds: int) -> list[dict]:
+    """Every job once per training seed ``0 .. seeds - 1`` (``train.seed`` over its config)."""
+    if seeds <= 1:
+        return jobs
+    out = []
+    for job in jobs:
+        for s in range(seeds):
+            options = {**job["options"], "config": {**job["options"].get("config", {}), "train.seed": s}}
+            out.append({**job, "options": options, "train_seed": s})
+    return out
+
+
 def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[dict]:
+    jobs = _rows(args, base, rows_wanted)
+    return _seeded(jobs, getattr(args, "train_seeds", 1))
+
+
+def _rows(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[dict]:
     baselines = not args.no_baseline
 
     def job(kind: str, seed: int, views: int, row: str = "all", options: dict | None = None, **extra) -> dict:
@@ -259,6 +298,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--keep", default=None, help="save every row's meshes, views and output under this folder")
     p.add_argument(
+        "--train-seeds", type=int, default=1, help="run every row under training seeds 0 .. N - 1 (spread)"
+    )
+    p.add_argument(
         "--rows", default=",".join(ABLATION_ROWS), help="ablation rows to run, comma-separated (default: all)"
     )
     args = p.parse_args(argv)
@@ -266,6 +308,8 @@ def main(argv: list[str] | None = None) -> int:
     unknown = sorted(set(rows_wanted) - set(ABLATION_ROWS))
     if unknown:
         p.error(f"--rows: unknown {unknown}; rows are {ABLATION_ROWS}")
+    if args.train_seeds < 1:
+        p.error("--train-seeds: at least 1")
     base = {"profile": "smoke" if args.tiny else args.profile}
     if args.iterations:
         base["iterations"] = args.iterations
@@ -283,6 +327,8 @@ def main(argv: list[str] | None = None) -> int:
             configs(JobOptions(**base))
         except OptionError as err:
             p.error(f"--config: {err}")
+        if args.train_seeds > 1 and "train.seed" in base["config"]:
+            p.error("--config: train.seed is set by --train-seeds")
     start = time.perf_counter()
     rows = []
     for job in _jobs(args, base, rows_wanted):
@@ -304,6 +350,7 @@ def main(argv: list[str] | None = None) -> int:
         "by_views": {
             v: _medians([r for r in rows if r.get("views") == v]) for v in sorted({r["views"] for r in rows})
         },
+        "spread": _spread(rows),
         "targets": TARGETS,
         "wall_s": round(time.perf_counter() - start, 1),
     }

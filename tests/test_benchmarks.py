@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from benchmarks.reconstruct import main
+from benchmarks.reconstruct import _seeded, _spread, main
 from benchmarks.scenes import ROOM_PARTS, room_parts
 from sparis.pipeline.stages import NAMES
 
@@ -50,3 +50,26 @@ def test_room_parts_by_the_room_box():
     points = np.array([[2, 1, 0.01], [2, 1, 2.49], [0.02, 1, 1], [2, 2.99, 1], [2, 1, 1], [0, 0, 0]])
     # floor, ceiling, wall x = 0, wall y = 3, an object in the middle; a corner counts as the floor
     assert room_parts(points, box).tolist() == [0, 1, 2, 2, 3, 0]
+
+
+def test_training_seeds_repeat_every_row_and_give_its_spread(capsys):
+    jobs = [{"kind": "cabinet", "row": "all", "options": {"profile": "fast", "config": {"loss.depth": 0.02}}}]
+    runs = _seeded(jobs, 3)
+    assert [r["train_seed"] for r in runs] == [0, 1, 2]
+    assert [r["options"]["config"] for r in runs] == [{"loss.depth": 0.02, "train.seed": s} for s in range(3)]
+    assert _seeded(jobs, 1) == jobs
+    rows = [
+        {"scene": "cab", "row": "all", "train_seed": 1, "fscore": 0.37},
+        {"scene": "cab", "row": "all", "train_seed": 0, "fscore": 0.45},
+        {"scene": "cab", "row": "all", "train_seed": 2, "fscore": 0.40},
+        {"scene": "room", "row": "all", "train_seed": 0, "fscore": 0.9},  # one seed: no spread
+        {"scene": "cab", "row": "all", "train_seed": 3, "error": "exit code 1"},
+    ]
+    (spread,) = _spread(rows)
+    assert spread == {
+        "scene": "cab", "row": "all", "train_seeds": [0, 1, 2], "fscores": [0.45, 0.37, 0.40],
+        "median": 0.40, "min": 0.37, "max": 0.45,
+    }  # fmt: skip
+    with pytest.raises(SystemExit):
+        main(["--tiny", "--train-seeds", "2", "--config", '{"train.seed": 4}'])
+    assert "set by --train-seeds" in capsys.readouterr().err
