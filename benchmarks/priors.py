@@ -7,7 +7,8 @@
   options); each view's priors against its true depth (the toys' exact depth, the cabinet's sensor):
   median and p90 error (metres, relative), within 5 cm and within 5 %; targets of issue #22: median
   under 2 cm, >= 85 % within 5 cm, >= 500 priors per view; the triangulated priors' accuracy split by
-  their triangulation angle (``accuracy_by_angle_deg``).
+  their triangulation angle (``accuracy_by_angle_deg``) and by their depth (``accuracy_by_depth_m``: at a
+  given angle the error grows with depth, so a room's far walls hold the 5 cm target back).
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
 or ``python -m benchmarks.priors --captured [--only cabinet]``. Prints one JSON document.
@@ -34,6 +35,8 @@ CAPTURED_TARGETS = {"median_m": 0.02, "within_5cm": 0.85, "min_prior_pixels": 50
 #: triangulation angles (degrees) the triangulated priors' accuracy is split by: a pixel of match
 #: noise is a depth error of about 1 / (focal x sin(angle))
 ANGLE_EDGES = (0.0, 2.0, 4.0, 8.0, 15.0, 180.0)
+#: depths (metres, the prior's own) the triangulated priors' accuracy is split by
+DEPTH_EDGES = (0.0, 1.5, 3.0, 4.5, 100.0)
 
 
 def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
@@ -67,6 +70,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     per_view, pooled = sample_accuracy(samples, view_truth)
     angles = {v: p.angle_deg for v, p in views_priors.items()}
     by_angle = accuracy_by(samples, view_truth, angles, ANGLE_EDGES)
+    by_depth = accuracy_by(samples, view_truth, {v: p.depth for v, p in views_priors.items()}, DEPTH_EDGES)
     # plane priors (from normal maps fitted to the priors where the input has none): one per grid cell
     _, plane_pooled = sample_accuracy(
         {v: (p.pixel, p.depth) for v, p in stored.plane.items()},
@@ -98,6 +102,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "median_prior_pixels": float(statistics.median(counts)) if counts else 0.0,
         "accuracy": pooled,
         "accuracy_by_angle_deg": by_angle,
+        "accuracy_by_depth_m": by_depth,
         "plane_accuracy": plane_pooled,
         "plane_views": len(stored.plane),
         "stereo_accuracy": stereo_pooled,
