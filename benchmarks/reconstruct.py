@@ -164,7 +164,7 @@ def _scene(job: dict, queue) -> None:
         "views": len(names),
         "resolution": list(bundle.image_size),
         "row": job["row"],
-        "train_seed": job.get("train_seed", 0),
+        "train_seed": job["options"].get("config", {}).get("train.seed", 0),
         **scene.evaluate(mesh, names),
         "pipeline_fscore": round(float(metrics.get("fscore", float("nan"))), 4),
         "poses": poses,
@@ -206,7 +206,7 @@ def _medians(rows: list[dict]) -> dict:
 def _spread(rows: list[dict]) -> list[dict]:
     """Each row run under several training seeds: its F-scores by seed, their median, min and max."""
     groups: dict[tuple, list[dict]] = {}
-    for r in rows:
+    for r in rows:  # rows that failed carry no F
         if "fscore" in r:
             groups.setdefault((r["scene"], r["row"]), []).append(r)
     out = []
@@ -229,7 +229,7 @@ def _seeded(jobs: list[dict], seeds: int) -> list[dict]:
     for job in jobs:
         for s in range(seeds):
             options = {**job["options"], "config": {**job["options"].get("config", {}), "train.seed": s}}
-            out.append({**job, "options": options, "train_seed": s})
+            out.append({**job, "options": options})
     return out
 
 

@@ -55,7 +55,6 @@ def test_room_parts_by_the_room_box():
 def test_training_seeds_repeat_every_row_and_give_its_spread(capsys):
     jobs = [{"kind": "cabinet", "row": "all", "options": {"profile": "fast", "config": {"loss.depth": 0.02}}}]
     runs = _seeded(jobs, 3)
-    assert [r["train_seed"] for r in runs] == [0, 1, 2]
     assert [r["options"]["config"] for r in runs] == [{"loss.depth": 0.02, "train.seed": s} for s in range(3)]
     assert _seeded(jobs, 1) == jobs
     rows = [
