@@ -234,8 +234,7 @@ def _seeded(jobs: list[dict], seeds: int) -> list[dict]:
 
 
 def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[dict]:
-    jobs = _rows(args, base, rows_wanted)
-    return _seeded(jobs, getattr(args, "train_seeds", 1))
+    return _seeded(_rows(args, base, rows_wanted), args.train_seeds)
 
 
 def _rows(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[dict]:
