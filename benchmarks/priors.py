@@ -70,7 +70,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     per_view, pooled = sample_accuracy(samples, view_truth)
     angles = {v: p.angle_deg for v, p in views_priors.items()}
     by_angle = accuracy_by(samples, view_truth, angles, ANGLE_EDGES)
-    by_depth = accuracy_by(samples, view_truth, {v: p.depth for v, p in views_priors.items()}, DEPTH_EDGES)
+    by_depth = accuracy_by(samples, view_truth, {v: z for v, (_, z) in samples.items()}, DEPTH_EDGES)
     # plane priors (from normal maps fitted to the priors where the input has none): one per grid cell
     _, plane_pooled = sample_accuracy(
         {v: (p.pixel, p.depth) for v, p in stored.plane.items()},

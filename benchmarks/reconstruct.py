@@ -139,7 +139,7 @@ def _scene(job: dict, queue) -> None:
     from sparis.data.bundle import Bundle
     from sparis.engine.checkpoint import trained_poses
     from sparis.pipeline.options import JobOptions
-    from sparis.pipeline.run import reconstruct
+    from sparis.pipeline.run import configs, reconstruct
 
     root = Path(job["dir"])
     scene = _prepare(job, root / "data")
@@ -164,7 +164,7 @@ def _scene(job: dict, queue) -> None:
         "views": len(names),
         "resolution": list(bundle.image_size),
         "row": job["row"],
-        "train_seed": job["options"].get("config", {}).get("train.seed", 0),
+        "train_seed": configs(options)[2].train.seed,
         **scene.evaluate(mesh, names),
         "pipeline_fscore": round(float(metrics.get("fscore", float("nan"))), 4),
         "poses": poses,
@@ -213,9 +213,10 @@ def _spread(rows: list[dict]) -> list[dict]:
     for (scene, row), runs in groups.items():
         if len(runs) < 2:
             continue
-        f = [r["fscore"] for r in sorted(runs, key=lambda r: r["train_seed"])]
+        runs = sorted(runs, key=lambda r: r["train_seed"])
+        f = [r["fscore"] for r in runs]
         out.append(
-            {"scene": scene, "row": row, "train_seeds": sorted(r["train_seed"] for r in runs), "fscores": f,
+            {"scene": scene, "row": row, "train_seeds": [r["train_seed"] for r in runs], "fscores": f,
              "median": round(statistics.median(f), 4), "min": min(f), "max": max(f)}
         )  # fmt: skip
     return out
@@ -234,10 +235,6 @@ def _seeded(jobs: list[dict], seeds: int) -> list[dict]:
 
 
 def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[dict]:
-    return _seeded(_rows(args, base, rows_wanted), args.train_seeds)
-
-
-def _rows(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[dict]:
     baselines = not args.no_baseline
 
     def job(kind: str, seed: int, views: int, row: str = "all", options: dict | None = None, **extra) -> dict:
@@ -330,7 +327,7 @@ def main(argv: list[str] | None = None) -> int:
             p.error("--config: train.seed is set by --train-seeds")
     start = time.perf_counter()
     rows = []
-    for job in _jobs(args, base, rows_wanted):
+    for job in _seeded(_jobs(args, base, rows_wanted), args.train_seeds):
         rows.append(run_scene({**job, "keep": str(Path(args.keep).resolve()) if args.keep else None}))
         print(json.dumps(rows[-1]), file=sys.stderr, flush=True)  # progress, and what a crash would lose
     mode_name = next(
