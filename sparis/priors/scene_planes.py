@@ -82,6 +82,9 @@ class ScenePlaneConfig:
     floor_core_cells: int | None = 2
     floor_min_priors: int = 6  #: ... when at least this many of them lie on the floor ...
     floor_min_share: float = 0.6  #: ... and this share of them
+    #: ... only inside the extent of the floor's priors (extent_margin_m); False: anywhere, since the
+    #: floor lies beneath everything (the TUM cabinet's priors hold its floor near the cabinet only)
+    floor_inside_extent: bool = False
     #: plain colour regions raised as walls from their floor line (sparis.priors.walls; None: off;
     #: needs region_colour)
     walls: WallConfig | None = field(default_factory=WallConfig)
@@ -619,7 +622,9 @@ def add_scene_planes(
             mine = merge_planes(planes.get(v), kept.get(v, PlanePriors.empty()))
             taken = _cells(mine, h, w, s)
             floor_args = (px[shown], z[shown], certainty[idx][shown], K[v], c2w[v], found, floor_at)
-            floors = inside_extents(paint_floor_regions(*floor_args, labels, s, config, taken), v)
+            floors = paint_floor_regions(*floor_args, labels, s, config, taken)
+            if config.floor_inside_extent:
+                floors = inside_extents(floors, v)
             if not len(floors.depth):
                 continue
             more = walls(v, labels, merge_planes(mine, floors), taken)

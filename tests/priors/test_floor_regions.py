@@ -136,10 +136,10 @@ def _view(v, pixels, z):
     )  # fmt: skip
 
 
-def test_the_floor_pass_paints_a_plain_floor_its_edges_outvote():
-    # view 1 sees a wall (cell rows 0-4, z = 4) and a plain floor (rows 5-7) with floor priors only in
-    # its middle row and the nearer priors of a clutter of objects along its top edge: paint_regions
-    # counts the edge too and finds no plane, the floor pass counts the inner priors only
+def _floor_pass(cfg):
+    """View 1 sees a wall (cell rows 0-4, z = 4) and a plain floor (rows 5-7) with floor priors only in
+    its middle row and the nearer priors of a clutter of objects along its top edge: the plane priors
+    of ``add_scene_planes`` without and with the floor pass, the scene planes, and the floor's cells."""
     image = np.zeros((H, W, 3), np.float32)
     image[:40] = [0.8, 0.7, 0.6]
     image[40:] = [0.4, 0.4, 0.4]
@@ -155,15 +155,6 @@ def test_the_floor_pass_paints_a_plain_floor_its_edges_outvote():
     priors = [_view(1, pixels, depth)]
     c2w = np.stack([np.eye(4), np.eye(4)])
     args = (priors, np.stack([K, K]), c2w, np.array([[0, 1.0, 0], [0, 0, 1.0]]), (H, W), PlaneConfig())
-    cfg = ScenePlaneConfig(
-        min_points=10,
-        min_share=0.0,
-        max_reach_cells=0.05,
-        region_min_cells=10,
-        walls=None,
-        floor_core_cells=1,
-        extent_margin_m=None,  # the floor's priors span one cell row; the extent test is elsewhere
-    )
     without, _ = add_scene_planes(
         {}, *args, ScenePlaneConfig(**{**cfg.__dict__, "floor_core_cells": None}), {1: image}
     )
@@ -176,6 +167,29 @@ def test_the_floor_pass_paints_a_plain_floor_its_edges_outvote():
         on = np.abs(pl.depth - _floor_z(pl.pixel)) < 1e-3 * pl.depth
         return {(int(y // 8), int(x // 8)) for x, y in pl.pixel[on]}
 
+    return floor_cells(without), floor_cells(with_floor), found
+
+
+FLOOR_PASS = ScenePlaneConfig(
+    min_points=10, min_share=0.0, max_reach_cells=0.05, region_min_cells=10, walls=None, floor_core_cells=1
+)
+
+
+def test_the_floor_pass_paints_a_plain_floor_its_edges_outvote():
+    # paint_regions counts the edge too and finds no plane, the floor pass counts the inner priors only
+    without, with_floor, found = _floor_pass(FLOOR_PASS)
     assert any(np.allclose(f[:4], [0, 1, 0, 1], atol=1e-3) for f in found)
-    assert len(floor_cells(without)) < 5
-    assert floor_cells(with_floor) == _steep_floor_cells(cfg)
+    assert len(without) < 5
+    assert with_floor == _steep_floor_cells(FLOOR_PASS)
+
+
+def test_the_floor_pass_paints_past_the_extent_of_the_floors_priors_unless_told_not_to():
+    # the floor's priors lie in cell row 6 only (z 2.25-2.9 m): inside their extent (grown 5 cm) the
+    # pass paints that row alone; the floor lies beneath everything, so by default it paints the
+    # whole floor region (on the TUM cabinet the priors hold the floor near the cabinet only)
+    inside = ScenePlaneConfig(**{**FLOOR_PASS.__dict__, "floor_inside_extent": True})
+    _, clipped, _ = _floor_pass(inside)
+    assert clipped == {(r, c) for r, c in _steep_floor_cells(inside) if r == 6}
+    _, anywhere, _ = _floor_pass(FLOOR_PASS)
+    assert FLOOR_PASS.extent_margin_m == 0.05 and not FLOOR_PASS.floor_inside_extent
+    assert anywhere == _steep_floor_cells(FLOOR_PASS) and len(anywhere) > len(clipped)
