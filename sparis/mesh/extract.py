@@ -17,6 +17,34 @@ COARSE = 9  #: SDF samples per block side for the skip test
 SKIP_MARGIN = 1.5  #: a block is skipped when min |sdf| exceeds this times the coarse-sample spacing * sqrt 3
 
 
+def search_box(
+    kinds: list[np.ndarray], bound: float, min_points: int, quantile: float = 0.002, pad: float = 0.1
+) -> tuple[np.ndarray, np.ndarray]:
+    """Where marching cubes looks for the surface: the union of each point set's box (its
+    ``quantile`` to ``1 - quantile`` range along each axis, grown by ``pad`` of its size plus 0.05),
+    inside the cube ``[-bound, bound]^3``; the whole cube if no set holds ``min_points``.
+
+    Each kind of prior gets its own box: a plain floor's plane priors reach past its matches, and
+    pooled with them the few far matches would fall to the quantile.
+
+    Args:
+        kinds: ``(N_k, 3)`` points of each kind, normalised frame.
+    Returns:
+        ``(3,)`` lower and upper corners.
+    """
+    lows, highs = [], []
+    for pts in kinds:
+        if len(pts) < min_points:
+            continue
+        lo, hi = np.quantile(pts, quantile, axis=0), np.quantile(pts, 1 - quantile, axis=0)
+        grow = pad * (hi - lo) + 0.05
+        lows.append(lo - grow)
+        highs.append(hi + grow)
+    if not lows:
+        return np.full(3, -bound), np.full(3, bound)
+    return np.maximum(np.min(lows, 0), -bound), np.minimum(np.max(highs, 0), bound)
+
+
 @torch.no_grad()
 def evaluate(
     sdf: Callable[[torch.Tensor], torch.Tensor], points: np.ndarray, chunk: int, device: torch.device

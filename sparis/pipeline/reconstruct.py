@@ -14,7 +14,7 @@ from sparis.engine.checkpoint import is_trained, resumed_config
 from sparis.engine.config import ReconstructionConfig
 from sparis.engine.trainer import Progress, Trainer, load_trained, resolve_device
 from sparis.mesh.codec import read_mesh, write_mesh
-from sparis.mesh.extract import extract_surface, remove_small_components
+from sparis.mesh.extract import extract_surface, remove_small_components, search_box
 from sparis.mesh.topology import submesh
 from sparis.metrics.codec import write_metrics
 from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes, range_config
@@ -22,7 +22,7 @@ from sparis.metrics.mesh import mesh_statistics
 from sparis.metrics.rendered import RenderMetricsConfig, depth_agreement, psnr, render_pixels
 from sparis.metrics.visibility import visible_faces
 from sparis.pipeline.carve import free_space_faces, margins, prior_noise
-from sparis.priors.build import view_points_world
+from sparis.priors.build import pixel_points_world, view_points_world
 from sparis.priors.codec import read_priors
 
 
@@ -42,17 +42,17 @@ MIN_BOX_POINTS = 500
 
 
 def _mesh_box(bundle: Bundle, bound: float) -> tuple[np.ndarray, np.ndarray]:
-    """Where to look for the surface (normalised frame): around the prior points, inside the cube."""
+    """Where to look for the surface (normalised frame): around the triangulated and the plane prior
+    points (not the stereo depths: a tenth of the TUM cabinet's are a metre off), inside the cube."""
     to_norm = np.linalg.inv(bundle.world_from_normalised)
-    pts = [view_points_world(p, bundle.K, bundle.c2w) for p in read_priors(bundle).triangulated.values()]
-    pts = [p for p in pts if len(p)]
-    if sum(len(p) for p in pts) < MIN_BOX_POINTS:
-        return np.full(3, -bound), np.full(3, bound)
-    world = np.concatenate(pts)
-    norm = world @ to_norm[:3, :3].T + to_norm[:3, 3]
-    lo, hi = np.quantile(norm, 0.002, axis=0), np.quantile(norm, 0.998, axis=0)
-    pad = 0.1 * (hi - lo) + 0.05
-    return np.maximum(lo - pad, -bound), np.minimum(hi + pad, bound)
+    stored = read_priors(bundle)
+    K, c2w = bundle.K, bundle.c2w
+    kinds = [
+        [view_points_world(p, K, c2w) for p in stored.triangulated.values()],
+        [pixel_points_world(v, p.pixel, p.depth, K, c2w) for v, p in stored.plane.items()],
+    ]
+    norm = [np.concatenate(k) @ to_norm[:3, :3].T + to_norm[:3, 3] for k in kinds if k]
+    return search_box(norm, bound, MIN_BOX_POINTS)
 
 
 def extract_world_mesh(
