@@ -8,7 +8,9 @@
   median and p90 error (metres, relative), within 5 cm and within 5 %; targets of issue #22: median
   under 2 cm, >= 85 % within 5 cm, >= 500 priors per view; the triangulated priors' accuracy split by
   their triangulation angle (``accuracy_by_angle_deg``) and by their depth (``accuracy_by_depth_m``: at a
-  given angle the error grows with depth, so a room's far walls hold the 5 cm target back).
+  given angle the error grows with depth, so a room's far walls hold the 5 cm target back); and each
+  kind's points against the GT mesh (``surface_accuracy``: distance to the GT surface, the issue's
+  measure, at most 20,000 points a kind; ``surface_targets_met`` for the triangulated ones).
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
 or ``python -m benchmarks.priors --captured [--only cabinet]``. Prints one JSON document.
@@ -24,6 +26,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
+
 from benchmarks.common import machine, toy_bundle
 from sparis.pipeline.priors import run_matches, run_poses, run_priors
 from sparis.priors.build import PriorConfig
@@ -37,6 +41,27 @@ CAPTURED_TARGETS = {"median_m": 0.02, "within_5cm": 0.85, "min_prior_pixels": 50
 ANGLE_EDGES = (0.0, 2.0, 4.0, 8.0, 15.0, 180.0)
 #: depths (metres, the prior's own) the triangulated priors' accuracy is split by
 DEPTH_EDGES = (0.0, 1.5, 3.0, 4.5, 100.0)
+#: at most this many points of each prior kind are measured against the GT mesh (a seeded draw)
+SURFACE_SAMPLES = 20000
+
+
+def surface_accuracy(points: np.ndarray, mesh, samples: int = SURFACE_SAMPLES) -> dict:
+    """How far prior points ``(N, 3)`` (world frame, metres) lie from the GT mesh's surface: the issue's
+    "distance to GT". A depth error along a ray that grazes a floor is several times that distance,
+    so this is the gentler of the two measures; both are reported."""
+    from sparis.metrics.mesh import surface_distance
+
+    if len(points) > samples:
+        points = points[np.random.default_rng(0).choice(len(points), samples, replace=False)]
+    if not len(points):
+        return {"count": 0, "median_m": None, "p90_m": None, "within_5cm": None}
+    d = surface_distance(points, mesh)
+    return {
+        "count": len(d),
+        "median_m": round(float(np.median(d)), 4),
+        "p90_m": round(float(np.percentile(d, 90)), 4),
+        "within_5cm": round(float((d < 0.05).mean()), 4),
+    }
 
 
 def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
@@ -81,6 +106,26 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         {v: (p.pixel, p.depth) for v, p in stored.stereo.items()},
         {v: truth[names[v]] for v in stored.stereo if names[v] in truth},
     )
+    import trimesh
+
+    from sparis.priors.build import pixel_points_world
+
+    gt_mesh = trimesh.load(scene.gt_mesh, force="mesh", process=False)
+
+    def world(store: dict) -> np.ndarray:
+        """The kind's points within the GT's depth range (the cabinet's mesh ends where its sensor did)."""
+        pts = [
+            pixel_points_world(
+                v, p.pixel[p.depth <= scene.far], p.depth[p.depth <= scene.far], bundle.K, bundle.c2w
+            )
+            for v, p in store.items()
+        ]
+        return np.concatenate(pts) if pts else np.zeros((0, 3))
+
+    kinds = {"triangulated": views_priors, "plane": stored.plane, "stereo": stored.stereo}
+    surface = {kind: surface_accuracy(world(store), gt_mesh) for kind, store in kinds.items()}
+    for kind, store in kinds.items():
+        surface[kind]["beyond_range"] = int(sum((p.depth > scene.far).sum() for p in store.values()))
     counts = [len(p.depth) for p in views_priors.values()]
     stereo_counts = [len(p.depth) for p in stored.stereo.values()]
     pose_error = pose_errors(bundle, scene)
@@ -114,6 +159,14 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
             and stereo_pooled["median_m"] < CAPTURED_TARGETS["median_m"]
             and stereo_pooled["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
             and min(stereo_counts) >= CAPTURED_TARGETS["min_prior_pixels"]
+        ),
+        "surface_accuracy": surface,
+        "surface_targets_met": bool(
+            counts
+            and surface["triangulated"]["count"]
+            and surface["triangulated"]["median_m"] < CAPTURED_TARGETS["median_m"]
+            and surface["triangulated"]["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
+            and min(counts) >= CAPTURED_TARGETS["min_prior_pixels"]
         ),
         "poses": {**bundle.pose_info(), **pose_error},
         "targets_met": bool(

@@ -6,6 +6,7 @@ import json
 
 import numpy as np
 import pytest
+import trimesh
 
 from benchmarks.reconstruct import _seeded, _spread, main
 from benchmarks.scenes import ROOM_PARTS, room_parts
@@ -72,3 +73,16 @@ def test_training_seeds_repeat_every_row_and_give_its_spread(capsys):
     with pytest.raises(SystemExit):
         main(["--tiny", "--train-seeds", "2", "--config", '{"train.seed": 4}'])
     assert "set by --train-seeds" in capsys.readouterr().err
+
+
+def test_priors_surface_accuracy_by_hand():
+    from benchmarks.priors import surface_accuracy
+
+    # the floor z = 0 of a 10 m square; points 1, 3, 4, 6 and 10 cm above it, and one 1 m below
+    floor = trimesh.Trimesh([[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 0]], [[0, 1, 2], [0, 2, 3]])
+    heights = np.array([0.01, 0.03, 0.04, 0.06, 0.10, -1.0])
+    points = np.c_[np.full((6, 2), 5.0), heights]
+    out = surface_accuracy(points, floor)
+    assert out["count"] == 6 and out["median_m"] == 0.05 and out["within_5cm"] == 0.5
+    assert surface_accuracy(points, floor, samples=3)["count"] == 3  # a seeded draw of three
+    assert surface_accuracy(np.zeros((0, 3)), floor)["median_m"] is None

@@ -60,6 +60,15 @@ def nearest(source: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, np.ndar
     return dist, index
 
 
+def surface_distance(points: np.ndarray, mesh: trimesh.Trimesh, chunk: int = 2000) -> np.ndarray:
+    """Exact distance ``(N,)`` from each ``(N, 3)`` point to the surface of ``mesh`` (metres), in chunks:
+    trimesh tests every triangle whose box is near a point, and a room's large walls are near all."""
+    out = np.empty(len(points))
+    for s in range(0, len(points), chunk):
+        out[s : s + chunk] = trimesh.proximity.closest_point(mesh, points[s : s + chunk])[1]
+    return out
+
+
 def nearest_brute_force(source: np.ndarray, target: np.ndarray) -> np.ndarray:
     """The slow, obviously correct reference for :func:`nearest` (used by the tests)."""
     return np.sqrt(((source[:, None, :] - target[None, :, :]) ** 2).sum(-1)).min(1)

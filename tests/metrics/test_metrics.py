@@ -12,6 +12,7 @@ from sparis.metrics.mesh import (
     nearest_brute_force,
     point_metrics,
     split_metrics,
+    surface_distance,
     surface_points,
     voxel_downsample,
 )
@@ -183,3 +184,16 @@ def test_split_metrics_give_each_part_its_own_recall_and_its_nearest_predictions
     assert out["object"] == {"precision": 0.0, "recall": 0.0, "pred_points": 1, "gt_points": 1}
     assert "floor" not in out  # no GT points: no entry
     assert split_metrics(pred[:0], gt, np.array([0, 0, 1]), ("wall", "object"))["wall"]["precision"] == 0.0
+
+
+def test_surface_distance_to_a_unit_square_by_hand():
+    # the square z = 0, 0 <= x, y <= 1 (two triangles)
+    square = trimesh.Trimesh(
+        [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], [[0, 1, 2], [0, 2, 3]], process=False
+    )
+    points = np.array(
+        [[0.5, 0.5, 0.2], [0.25, 0.75, -0.1], [2.0, 0.5, 0.0], [2.0, 2.0, 1.0], [0.3, 0.3, 0.0]]
+    )
+    # above the square: its height; beside it: to the nearest edge or corner
+    expect = [0.2, 0.1, 1.0, np.sqrt(3.0), 0.0]
+    np.testing.assert_allclose(surface_distance(points, square, chunk=2), expect, atol=1e-9)
