@@ -66,12 +66,15 @@ def surface_accuracy(points: np.ndarray, mesh, samples: int = SURFACE_SAMPLES) -
 
 def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     """One captured scene through the job's stages up to the priors; their accuracy per view."""
+    import trimesh
+
     from benchmarks.scenes import cabinet_scene, pose_errors, toy_scene, true_depth
     from sparis.data.bundle import Bundle
     from sparis.metrics.depth import accuracy_by, sample_accuracy
     from sparis.pipeline.options import parse_options
     from sparis.pipeline.run import configs
     from sparis.pipeline.stages import NAMES, STAGES, StageContext
+    from sparis.priors.build import pixel_points_world
     from sparis.priors.codec import read_priors
 
     if kind == "cabinet":
@@ -106,26 +109,17 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         {v: (p.pixel, p.depth) for v, p in stored.stereo.items()},
         {v: truth[names[v]] for v in stored.stereo if names[v] in truth},
     )
-    import trimesh
-
-    from sparis.priors.build import pixel_points_world
-
     gt_mesh = trimesh.load(scene.gt_mesh, force="mesh", process=False)
-
-    def world(store: dict) -> np.ndarray:
-        """The kind's points within the GT's depth range (the cabinet's mesh ends where its sensor did)."""
+    surface = {}
+    for kind, store in (("triangulated", views_priors), ("plane", stored.plane), ("stereo", stored.stereo)):
+        # the GT mesh ends at the GT's depth range (the cabinet's where its sensor did): nothing to meet
+        near = {v: p.depth <= scene.far for v, p in store.items()}
         pts = [
-            pixel_points_world(
-                v, p.pixel[p.depth <= scene.far], p.depth[p.depth <= scene.far], bundle.K, bundle.c2w
-            )
+            pixel_points_world(v, p.pixel[near[v]], p.depth[near[v]], bundle.K, bundle.c2w)
             for v, p in store.items()
         ]
-        return np.concatenate(pts) if pts else np.zeros((0, 3))
-
-    kinds = {"triangulated": views_priors, "plane": stored.plane, "stereo": stored.stereo}
-    surface = {kind: surface_accuracy(world(store), gt_mesh) for kind, store in kinds.items()}
-    for kind, store in kinds.items():
-        surface[kind]["beyond_range"] = int(sum((p.depth > scene.far).sum() for p in store.values()))
+        surface[kind] = surface_accuracy(np.concatenate(pts) if pts else np.zeros((0, 3)), gt_mesh)
+        surface[kind]["beyond_range"] = int(sum((~m).sum() for m in near.values()))
     counts = [len(p.depth) for p in views_priors.values()]
     stereo_counts = [len(p.depth) for p in stored.stereo.values()]
     pose_error = pose_errors(bundle, scene)
@@ -154,29 +148,24 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "min_stereo_pixels": min(stereo_counts) if stereo_counts else 0,
         "median_stereo_pixels": float(statistics.median(stereo_counts)) if stereo_counts else 0.0,
         "stereo_density": _stereo_density(bundle, stereo_counts, priors.stereo),
-        "stereo_targets_met": bool(
-            stereo_pooled["count"]
-            and stereo_pooled["median_m"] < CAPTURED_TARGETS["median_m"]
-            and stereo_pooled["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
-            and min(stereo_counts) >= CAPTURED_TARGETS["min_prior_pixels"]
-        ),
+        "stereo_targets_met": _meets_targets(stereo_pooled, stereo_counts),
         "surface_accuracy": surface,
-        "surface_targets_met": bool(
-            counts
-            and surface["triangulated"]["count"]
-            and surface["triangulated"]["median_m"] < CAPTURED_TARGETS["median_m"]
-            and surface["triangulated"]["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
-            and min(counts) >= CAPTURED_TARGETS["min_prior_pixels"]
-        ),
+        "surface_targets_met": _meets_targets(surface["triangulated"], counts),
         "poses": {**bundle.pose_info(), **pose_error},
-        "targets_met": bool(
-            pooled["count"]
-            and pooled["median_m"] < CAPTURED_TARGETS["median_m"]
-            and pooled["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
-            and min(counts) >= CAPTURED_TARGETS["min_prior_pixels"]
-        ),
+        "targets_met": _meets_targets(pooled, counts),
         "views": rows,
     }
+
+
+def _meets_targets(accuracy: dict, counts: list[int]) -> bool:
+    """Issue #22's targets for priors: ``accuracy``'s median and share within 5 cm, ``counts`` per view."""
+    return bool(
+        accuracy["count"]
+        and counts
+        and accuracy["median_m"] < CAPTURED_TARGETS["median_m"]
+        and accuracy["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
+        and min(counts) >= CAPTURED_TARGETS["min_prior_pixels"]
+    )
 
 
 def _stereo_density(bundle, counts: list[int], config) -> float | None:
