@@ -10,7 +10,9 @@
   their triangulation angle (``accuracy_by_angle_deg``) and by their depth (``accuracy_by_depth_m``: at a
   given angle the error grows with depth, so a room's far walls hold the 5 cm target back); and each
   kind's points against the GT mesh (``surface_accuracy``: distance to the GT surface, the issue's
-  measure, at most 20,000 points a kind; ``surface_targets_met`` for the triangulated ones).
+  measure, at most 20,000 points a kind; ``surface_targets_met`` for the triangulated ones); and the
+  depth priors of all kinds each view gets (``all_kinds`` per view, ``all_kinds_targets_met``: every
+  kind meets the accuracy targets and each view has 500 of them together).
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
 or ``python -m benchmarks.priors --captured [--only cabinet]``. Prints one JSON document.
@@ -122,6 +124,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         surface[kind]["beyond_range"] = int(sum((~m).sum() for m in near.values()))
     counts = [len(p.depth) for p in views_priors.values()]
     stereo_counts = [len(p.depth) for p in stored.stereo.values()]
+    every_kind = depth_priors_per_view(stored)
     pose_error = pose_errors(bundle, scene)
     rows = [
         {
@@ -129,6 +132,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
             "name": names[v],
             "source": p.source,
             "priors": len(p.depth),
+            "all_kinds": every_kind.get(v, 0),
             **per_view.get(v, {}),
             "stereo": stereo_view.get(v, {}),
         }
@@ -151,10 +155,40 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "stereo_targets_met": _meets_targets(stereo_pooled, stereo_counts),
         "surface_accuracy": surface,
         "surface_targets_met": _meets_targets(surface["triangulated"], counts),
+        "min_all_kinds_per_view": min(every_kind.values(), default=0),
+        "median_all_kinds_per_view": float(statistics.median(every_kind.values())) if every_kind else 0.0,
+        "all_kinds_targets_met": all_kinds_met(surface, every_kind),
         "poses": {**bundle.pose_info(), **pose_error},
         "targets_met": _meets_targets(pooled, counts),
         "views": rows,
     }
+
+
+def depth_priors_per_view(stored) -> dict[int, int]:
+    """How many depth priors of every kind (triangulated, plane, stereo) each view's rays are trained
+    on, by view: the depth supervision a view gets, wherever it comes from."""
+    out: dict[int, int] = {}
+    for store in (stored.triangulated, stored.plane, stored.stereo):
+        for v, p in store.items():
+            out[v] = out.get(v, 0) + len(p.depth)
+    return out
+
+
+def all_kinds_met(surface: dict[str, dict], every_kind: dict[int, int]) -> bool:
+    """Issue #22's targets for the priors taken together: every kind that has points meets the median
+    and the share within 5 cm against the GT mesh, and each view has at least the target's count of
+    depth priors of all kinds (a view facing plain paint has few keypoints, but stereo and plane
+    depths)."""
+    kinds = [a for a in surface.values() if a["count"]]
+    return bool(
+        kinds
+        and every_kind
+        and all(
+            a["median_m"] < CAPTURED_TARGETS["median_m"] and a["within_5cm"] >= CAPTURED_TARGETS["within_5cm"]
+            for a in kinds
+        )
+        and min(every_kind.values()) >= CAPTURED_TARGETS["min_prior_pixels"]
+    )
 
 
 def _meets_targets(accuracy: dict, counts: list[int]) -> bool:

@@ -13,6 +13,7 @@ JSON document.
     python -m benchmarks.reconstruct --only cabinet --train-seeds 3   # one scene, three training seeds
     python -m benchmarks.reconstruct --ablation   # the paper's Table 3 rows on realistic seed 7
     python -m benchmarks.reconstruct --scaling    # cost against views (cabinet 10/20/40) and resolution
+    python -m benchmarks.reconstruct --windows    # the cabinet's walk in two halves, 19 views each
 
 Every row is evaluated the same way (``benchmarks/scenes.py``): NeuRIS culling by the selected views'
 true cameras within the scene's depth range. Each scene runs in a spawned process, so its peak memory
@@ -54,6 +55,10 @@ SCALING = [
     ("realistic", 7, 20, 640, 480),
     ("realistic", 7, 20, 1280, 960),
 ]
+#: (first frame, stop) of the cabinet's windows: its 58 frames in two halves of the walk, 19 views of
+#: each, as the held-out captures' windows are (19 views each).
+WINDOWS = [(0, 29), (29, 58)]
+WINDOW_VIEWS = 19
 #: The loss ablations, then the priors-stage one.
 ABLATION_ROWS = [*ABLATION_NAMES, "no_angular_filter"]
 KEYS = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1")
@@ -65,7 +70,8 @@ def _prepare(job: dict, folder: Path):
     from benchmarks.scenes import cabinet_scene, toy_scene
 
     if job["kind"] == "cabinet":
-        return cabinet_scene(folder, views=job["views"])
+        window = tuple(job["window"]) if job.get("window") else None
+        return cabinet_scene(folder, views=job["views"], window=window)  # type: ignore[arg-type]
     return toy_scene(
         folder,
         job["seed"],
@@ -261,6 +267,8 @@ def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[
             {**job(kind, seed, views, width=w, height=h), "baselines": False}
             for kind, seed, views, w, h in SCALING
         ]
+    if args.windows:
+        return [job("cabinet", 0, WINDOW_VIEWS, f"frames-{a}-{b - 1}", window=[a, b]) for a, b in WINDOWS]
     scenes = EXACT if args.exact else HEADLINE[:1] if args.quick else HEADLINE
     if args.only:
         scenes = [s for s in scenes if s[0] == args.only]
@@ -283,6 +291,7 @@ def main(argv: list[str] | None = None) -> int:
     mode.add_argument("--tiny", action="store_true", help="the tiny scene with the smoke profile")
     mode.add_argument("--ablation", action="store_true", help="the paper's ablation rows on realistic seed 7")
     mode.add_argument("--scaling", action="store_true", help="cost against views and image size")
+    mode.add_argument("--windows", action="store_true", help="the cabinet's walk in two halves (19 views)")
     p.add_argument("--profile", default="fast")
     p.add_argument("--iterations", type=int, default=None, help="override the profile's iterations")
     p.add_argument("--no-baseline", action="store_true", help="skip the TSDF and COLMAP baselines")
@@ -330,9 +339,8 @@ def main(argv: list[str] | None = None) -> int:
     for job in _seeded(_jobs(args, base, rows_wanted), args.train_seeds):
         rows.append(run_scene({**job, "keep": str(Path(args.keep).resolve()) if args.keep else None}))
         print(json.dumps(rows[-1]), file=sys.stderr, flush=True)  # progress, and what a crash would lose
-    mode_name = next(
-        (m for m in ("tiny", "ablation", "scaling", "exact", "quick") if getattr(args, m)), "headline"
-    )
+    modes = ("tiny", "ablation", "scaling", "windows", "exact", "quick")
+    mode_name = next((m for m in modes if getattr(args, m)), "headline")
     doc = {
         "benchmark": "reconstruct",
         "mode": mode_name,

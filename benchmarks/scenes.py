@@ -130,11 +130,15 @@ def toy_scene(
     )
 
 
-def cabinet_scene(folder: Path, views: int = 20) -> Scene:
-    """The cabinet as RGB only (a copy of its transforms.json without depth, the images linked)."""
+def cabinet_scene(folder: Path, views: int = 20, window: tuple[int, int] | None = None) -> Scene:
+    """The cabinet as RGB only (a copy of its transforms.json without depth, the images copied); with
+    ``window`` (first, stop) only those frames of the arc, in capture order: a part of the walk, as a
+    user's shorter capture would be."""
     from sparis.data.importers import load_dataset
 
     doc = json.loads((CABINET / "transforms.json").read_text())
+    if window is not None:
+        doc["frames"] = doc["frames"][window[0] : window[1]]
     for frame in doc["frames"]:
         frame.pop("depth_file_path", None)
     folder.mkdir(parents=True, exist_ok=True)
@@ -143,8 +147,9 @@ def cabinet_scene(folder: Path, views: int = 20) -> Scene:
     shutil.copytree(CABINET / "images", folder / "images", dirs_exist_ok=True)
     shutil.copyfile(CABINET / "gt_mesh.ply", folder / "gt_mesh.ply")
     ds = load_dataset(folder)
+    part = f" frames {window[0]}-{window[1] - 1}" if window else ""
     return Scene(
-        f"tum-fr3-cabinet, {views} views",
+        f"tum-fr3-cabinet{part}, {views} views",
         folder,
         folder / "gt_mesh.ply",
         [f.name for f in ds.frames],

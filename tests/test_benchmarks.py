@@ -86,3 +86,40 @@ def test_priors_surface_accuracy_by_hand():
     assert out["count"] == 6 and out["median_m"] == 0.05 and out["within_5cm"] == 0.5
     assert surface_accuracy(points, floor, samples=3)["count"] == 3  # a seeded draw of three
     assert surface_accuracy(np.zeros((0, 3)), floor)["median_m"] is None
+
+
+def test_priors_of_all_kinds_per_view_and_their_targets():
+    from types import SimpleNamespace
+
+    from benchmarks.priors import all_kinds_met, depth_priors_per_view
+
+    def kind(**counts):
+        return {v: SimpleNamespace(depth=np.zeros(n)) for v, n in counts.items()}
+
+    # view 1 faces plain paint: 12 keypoint priors, but 300 plane and 250 stereo depths
+    stored = SimpleNamespace(
+        triangulated={0: kind(a=900)["a"], 1: kind(a=12)["a"]},
+        plane={1: kind(a=300)["a"]},
+        stereo={0: kind(a=40)["a"], 1: kind(a=250)["a"]},
+    )
+    every = depth_priors_per_view(stored)
+    assert every == {0: 940, 1: 562}
+    good = {"count": 10, "median_m": 0.012, "within_5cm": 0.9}
+    empty = {"count": 0, "median_m": None, "within_5cm": None}  # a kind with no points is not judged
+    assert all_kinds_met({"triangulated": good, "plane": good, "stereo": empty}, every)
+    assert not all_kinds_met({"triangulated": {**good, "within_5cm": 0.84}, "plane": good}, every)
+    assert not all_kinds_met({"triangulated": good}, {**every, 2: 499})
+    assert not all_kinds_met({"stereo": empty}, every) and not all_kinds_met({"plane": good}, {})
+
+
+def test_cabinet_window_keeps_its_frames_in_capture_order(tmp_path):
+    from benchmarks.reconstruct import WINDOWS
+    from benchmarks.scenes import cabinet_scene
+
+    first, stop = WINDOWS[1]
+    scene = cabinet_scene(tmp_path, views=19, window=(first, stop))
+    assert len(scene.names) == stop - first and scene.views == 19
+    assert scene.name == f"tum-fr3-cabinet frames {first}-{stop - 1}, 19 views"
+    everything = cabinet_scene(tmp_path / "all", views=19)
+    assert scene.names == everything.names[first:stop]
+    np.testing.assert_array_equal(scene.c2w, everything.c2w[first:stop])
