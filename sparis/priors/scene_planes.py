@@ -34,6 +34,8 @@ from sparis.priors.planes import (
 )
 from sparis.priors.walls import (
     WallConfig,
+    below_share,
+    cameras_up,
     drop_below_floor,
     floor_cells,
     floor_index,
@@ -198,6 +200,56 @@ def find_scene_planes(
             out.append(np.concatenate([n, [d, inlier.sum()]]))
             free &= ~inlier
     return np.asarray(out).reshape(-1, 5)
+
+
+def floor_by_height(
+    points: np.ndarray,
+    depth: np.ndarray,
+    directions: np.ndarray,
+    c2w: np.ndarray,
+    config: ScenePlaneConfig,
+    walls: WallConfig,
+) -> np.ndarray | None:
+    """``(5,)`` the floor ``(n, d, inliers)`` found by height alone, for when :func:`find_scene_planes`
+    found none (:func:`~sparis.priors.walls.floor_index`): the lowest peak of all priors' offsets
+    along the main direction nearest the cameras' up, local normals or not, with at most
+    ``walls.max_below_share`` of the priors under it and every camera ``walls.min_height_m`` above.
+
+    A plain floor gives few priors, and those mostly at the feet of what stands on it, whose nearest
+    neighbours lie on the objects: their local normals are not the floor's, so step 1 misses it (a
+    half-walk round the TUM cabinet: 3,283 of 15,414 priors within 5 cm of the floor, 292 with an
+    upward local normal). Args as :func:`find_scene_planes`, ``c2w (V, 4, 4)`` the views'."""
+    if not len(points) or not len(directions):
+        return None
+    up = cameras_up(c2w)
+    cos = directions @ up
+    k = int(np.argmax(np.abs(cos)))
+    if abs(cos[k]) < np.cos(np.deg2rad(walls.max_floor_deg)):
+        return None
+    n = directions[k] * np.sign(cos[k])
+    offset = points @ n
+    need = max(config.min_points, config.min_share * len(points))
+    edges = np.arange(offset.min(), offset.max() + 2 * config.bin_m, config.bin_m)
+    hist, _ = np.histogram(offset, edges)
+    window = np.convolve(hist, np.ones(2 * config.window_bins + 1), mode="same")
+    lowest_camera = float((c2w[:, :3, 3] @ n).min())
+    span = 2 * config.window_bins + 1
+    i = 0
+    while i < len(window):
+        if window[i] < need:
+            i += 1
+            continue
+        j = i + int(np.argmax(window[i : i + span]))  # the peak of this run of dense bins
+        d = edges[j] + config.bin_m / 2
+        for _ in range(2):  # the median of the inliers, twice, as find_scene_planes
+            inlier = np.abs(offset - d) < config.inlier_rel * depth
+            d = float(np.median(offset[inlier])) if inlier.any() else d
+        if lowest_camera - d < walls.min_height_m:
+            return None
+        if inlier.sum() >= need and below_share(points, n, d, walls.below_margin_m) <= walls.max_below_share:
+            return np.concatenate([n, [d, inlier.sum()]])
+        i = j + span
+    return None
 
 
 def plane_extents(
@@ -561,10 +613,14 @@ def add_scene_planes(
     depth = np.concatenate([p.depth for p in with_priors])
     certainty = np.concatenate([p.certainty for p in with_priors])
     found = find_scene_planes(world_all, depth, normals_all, directions, config)
-    extents = plane_extents(world_all, depth, normals_all, found, directions, config)
     cams = c2w[[p.view for p in with_priors]]
-    floor = floor_plane(found, cams, config.walls) if config.walls else None
-    floor_at = floor_index(found, cams, config.walls or WallConfig())
+    wall_config = config.walls or WallConfig()
+    if floor_index(found, cams, wall_config, world_all) is None:
+        lowest = floor_by_height(world_all, depth, directions, cams, config, wall_config)
+        found = found if lowest is None else np.vstack([found, lowest])
+    extents = plane_extents(world_all, depth, normals_all, found, directions, config)
+    floor = floor_plane(found, cams, config.walls, world_all) if config.walls else None
+    floor_at = floor_index(found, cams, wall_config, world_all)
     s = plane_config.stride
     h, w = shape[0] // s, shape[1] // s
     margin, share = plane_config.free_margin, plane_config.max_free_fraction

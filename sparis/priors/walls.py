@@ -32,18 +32,35 @@ class WallConfig:
     max_up_cos: float = 0.1  #: a main direction is horizontal when its |cos| with up is below this
     max_floor_deg: float = 25.0  #: the floor's normal lies within this angle of the cameras' up
     min_height_m: float = 0.2  #: ... and every camera stands at least this high above it
+    #: ... and at most this share of the prior points lie under it (a cabinet's or table's top is not)
+    max_below_share: float = 0.1
+    below_margin_m: float = 0.1  #: ... by more than this, metres
     on_floor_rel: float = 0.02  #: a plane prior lies on the floor within this fraction of its depth
     max_taken: float = 0.5  #: regions with more of their cells holding plane priors are left alone
     min_cos: float = 0.2  #: no depth where the cell's ray grazes the wall
     certainty: float = 0.25  #: the painted cells' certainty
 
 
-def floor_index(planes: np.ndarray, c2w: np.ndarray, config: WallConfig) -> int | None:
-    """Which of the scene ``planes`` ``(P, 5)`` (``n . X = d``, inliers) is the floor: the one with most
-    inliers whose normal is within ``max_floor_deg`` of the cameras' up (their mean -y axis, ``c2w
-    (V, 4, 4)``) and below every camera; None when none is."""
+def cameras_up(c2w: np.ndarray) -> np.ndarray:
+    """``(3,)`` the cameras' mean up axis (their mean -y axis, OpenCV; ``c2w (V, 4, 4)``), unit."""
     up = -c2w[:, :3, 1].mean(0)
-    up = up / max(float(np.linalg.norm(up)), 1e-12)
+    return up / max(float(np.linalg.norm(up)), 1e-12)
+
+
+def below_share(points: np.ndarray, n: np.ndarray, d: float, margin: float) -> float:
+    """The share of ``points (N, 3)`` more than ``margin`` under the plane ``n . X = d`` (``n`` up)."""
+    return float((points @ n - d < -margin).mean()) if len(points) else 0.0
+
+
+def floor_index(
+    planes: np.ndarray, c2w: np.ndarray, config: WallConfig, points: np.ndarray | None = None
+) -> int | None:
+    """Which of the scene ``planes`` ``(P, 5)`` (``n . X = d``, inliers) is the floor: the one with most
+    inliers whose normal is within ``max_floor_deg`` of the cameras' up (:func:`cameras_up`, ``c2w
+    (V, 4, 4)``), below every camera and, given the prior ``points (N, 3)``, with at most
+    ``max_below_share`` of them under it (nothing a camera sees lies under the floor: a walk round a
+    cabinet whose floor gave few priors found the cabinet's top instead); None when none is."""
+    up = cameras_up(c2w)
     best = None
     for i, row in enumerate(planes):
         n, d = row[:3], row[3]
@@ -52,18 +69,22 @@ def floor_index(planes: np.ndarray, c2w: np.ndarray, config: WallConfig) -> int 
             continue
         s = np.sign(cos)
         heights = c2w[:, :3, 3] @ (s * n) - s * d
-        if (heights >= config.min_height_m).all() and (best is None or row[4] > planes[best, 4]):
+        if not (heights >= config.min_height_m).all() or (best is not None and row[4] <= planes[best, 4]):
+            continue
+        below = 0.0 if points is None else below_share(points, s * n, s * d, config.below_margin_m)
+        if below <= config.max_below_share:
             best = i
     return best
 
 
-def floor_plane(planes: np.ndarray, c2w: np.ndarray, config: WallConfig) -> np.ndarray | None:
+def floor_plane(
+    planes: np.ndarray, c2w: np.ndarray, config: WallConfig, points: np.ndarray | None = None
+) -> np.ndarray | None:
     """The floor (:func:`floor_index`) as ``(4,)`` ``(n, d)`` with ``n`` pointing up, or None."""
-    i = floor_index(planes, c2w, config)
+    i = floor_index(planes, c2w, config, points)
     if i is None:
         return None
-    up = -c2w[:, :3, 1].mean(0)
-    s = np.sign(float(planes[i, :3] @ up))
+    s = np.sign(float(planes[i, :3] @ cameras_up(c2w)))
     return np.concatenate([s * planes[i, :3], [s * planes[i, 3]]])
 
 

@@ -13,6 +13,7 @@ from sparis.priors.scene_planes import (
     SCENE_LABEL,
     ScenePlaneConfig,
     add_scene_planes,
+    floor_by_height,
     nearest_depth,
     not_hidden,
     paint_floor_regions,
@@ -126,6 +127,48 @@ def test_the_floor_index_names_the_floor_among_the_planes():
     c2w = np.eye(4)[None]  # y down: the floor y = 1 lies below the camera, the wall is not upward
     assert floor_index(PLANES, c2w, WallConfig()) == 1
     assert floor_index(PLANES[:1], c2w, WallConfig()) is None
+
+
+def _cabinet_points():
+    """A 2 x 2 m floor y = 1 seen as 400 points, a cabinet top y = 0.45 as 300 (up is -y)."""
+    rng = np.random.default_rng(0)
+    floor = np.c_[rng.uniform(-1, 1, 400), np.ones(400), rng.uniform(1, 3, 400)]
+    top = np.c_[rng.uniform(-0.3, 0.3, 300), np.full(300, 0.45), rng.uniform(1.7, 2.3, 300)]
+    return np.concatenate([floor, top])
+
+
+def test_a_cabinet_top_with_the_floors_priors_under_it_is_not_the_floor():
+    # step 1 found only the top y = 0.45 (55 cm above the floor, 55 cm below the camera)
+    top = np.array([[0, 1.0, 0, 0.45, 300]])
+    points, c2w = _cabinet_points(), np.eye(4)[None]
+    assert floor_index(top, c2w, WallConfig()) == 0  # without the points: taken for the floor
+    assert floor_index(top, c2w, WallConfig(), points) is None  # 57 % of the priors lie under it
+    assert floor_index(top, c2w, WallConfig(max_below_share=0.6), points) == 0
+    both = np.array([[0, 1.0, 0, 0.45, 300], [0, 1.0, 0, 1.0, 200]])  # the top has more inliers
+    assert floor_index(both, c2w, WallConfig(), points) == 1
+
+
+def test_the_floor_by_height_alone_is_the_lowest_dense_plane():
+    points = _cabinet_points()
+    depth = points[:, 2]
+    directions = np.array([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
+    c2w, cfg = np.eye(4)[None], ScenePlaneConfig()
+    row = floor_by_height(points, depth, directions, c2w, cfg, WallConfig())
+    # the main direction nearest the cameras' up (-y), the offset of y = 1 along it, every floor point
+    np.testing.assert_allclose(row, [0, -1, 0, -1, 400])
+    # noise under the floor: fewer than need (60) per window, more than max_below_share in all: the
+    # floor is the lowest dense peak the share allows, and the peak below it is not
+    rng = np.random.default_rng(1)
+    low = np.c_[rng.uniform(-1, 1, 100), rng.uniform(1.3, 2.3, 100), rng.uniform(1, 3, 100)]
+    noisy = np.concatenate([points, low])
+    assert floor_by_height(noisy, noisy[:, 2], directions, c2w, cfg, WallConfig()) is None
+    loose = WallConfig(max_below_share=0.2)
+    np.testing.assert_allclose(floor_by_height(noisy, noisy[:, 2], directions, c2w, cfg, loose)[3], -1)
+    # a camera within min_height_m of the plane: no floor; no upward main direction: none
+    raised = np.eye(4)[None].copy()
+    raised[0, 1, 3] = 0.9
+    assert floor_by_height(points, depth, directions, raised, cfg, WallConfig()) is None
+    assert floor_by_height(points, depth, directions[[0, 2]], c2w, cfg, WallConfig()) is None
 
 
 def _view(v, pixels, z):
