@@ -87,6 +87,10 @@ class ScenePlaneConfig:
     #: ... only inside the extent of the floor's priors (extent_margin_m); False: anywhere, since the
     #: floor lies beneath everything (the TUM cabinet's priors hold its floor near the cabinet only)
     floor_inside_extent: bool = False
+    #: the floor pass runs up to this many rounds; from the second on, the floor that earlier rounds
+    #: painted in other views votes too where a view sees it first (one vote a cell): a view whose
+    #: plain floor holds too few priors takes the floor its neighbours found (1: its own priors only)
+    floor_rounds: int = 2
     #: plain colour regions raised as walls from their floor line (sparis.priors.walls; None: off;
     #: needs region_colour)
     walls: WallConfig | None = field(default_factory=WallConfig)
@@ -568,6 +572,37 @@ def not_hidden(
     return depth <= near[row, col] * (1 + margin)
 
 
+def _with_carried(
+    votes: tuple[np.ndarray, np.ndarray, np.ndarray],
+    carried: tuple[np.ndarray, np.ndarray],
+    priors: np.ndarray,
+    hiders: np.ndarray,
+    K: np.ndarray,
+    c2w: np.ndarray,
+    shape: tuple[int, int],
+    stride: int,
+    config: ScenePlaneConfig,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A view's floor votes (pixels, z-depths, certainties of the priors it sees) with the floor other
+    views painted (``carried``: certainties ``(C,)``, world points ``(C, 3)``) added where this view
+    sees it in front of every prior and plane prior (``priors``, ``hiders``: world points), one vote
+    a grid cell: a plain floor whose own priors are too few to vote takes the floor its neighbours
+    found."""
+    pool = np.concatenate([carried[1], priors, hiders])
+    idx, px, z = visible_points(pool, K, c2w, shape, config.zbuffer_px, config.zbuffer_rel)
+    mine = idx < len(carried[1])
+    idx, px, z = idx[mine], px[mine], z[mine]
+    w = shape[1] // stride + 1
+    cell = (px[:, 1] // stride).astype(np.int64) * w + (px[:, 0] // stride).astype(np.int64)
+    _, first = np.unique(cell, return_index=True)
+    cert = carried[0][idx[first]]
+    return (
+        np.concatenate([votes[0], px[first]]),
+        np.concatenate([votes[1], z[first]]),
+        np.concatenate([votes[2], cert]),
+    )
+
+
 def _world(pl: PlanePriors, K: np.ndarray, c2w: np.ndarray) -> np.ndarray:
     return (_camera_rays(K, pl.pixel) * pl.depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
 
@@ -666,26 +701,41 @@ def add_scene_planes(
         painted[v] = new
     seen = seen_depth(priors, planes, len(K), shape, s)
     kept = clean(painted, seen)
-    added = {}
+    added: dict[int, PlanePriors] = {}
     if floor_at is not None and config.floor_core_cells is not None and regions:
         hiders = np.concatenate(
             [_world(pl, K[v], c2w[v]) for d in (planes, kept) for v, pl in d.items() if len(pl.depth)]
             or [np.zeros((0, 3))]
         )
-        for v, labels in regions.items():
-            idx, px, z = seen_points[v]
-            shown = not_hidden(px, z, hiders, K[v], c2w[v], shape, s, config.zbuffer_rel)
-            mine = merge_planes(planes.get(v), kept.get(v, PlanePriors.empty()))
-            taken = _cells(mine, h, w, s)
-            floor_args = (px[shown], z[shown], certainty[idx][shown], K[v], c2w[v], found, floor_at)
-            floors = paint_floor_regions(*floor_args, labels, s, config, taken)
-            if config.floor_inside_extent:
-                floors = inside_extents(floors, v)
-            if not len(floors.depth):
-                continue
-            more = walls(v, labels, merge_planes(mine, floors), taken)
-            floors = floors.subset(~_cells(more, h, w, s)[_cell_rows(floors, h, w, s)])
-            added[v] = merge_planes(more, floors)
+        carried = np.zeros(0, np.float32), np.zeros((0, 3))  # the floor painted so far: certainty, world
+        for _ in range(config.floor_rounds):
+            floors_now: list[PlanePriors] = []
+            carried_now: list[np.ndarray] = []
+            for v, labels in regions.items():
+                idx, px, z = seen_points[v]
+                shown = not_hidden(px, z, hiders, K[v], c2w[v], shape, s, config.zbuffer_rel)
+                votes = (px[shown], z[shown], certainty[idx][shown])
+                if len(carried[1]):  # the floor other views painted, where this view sees it first
+                    votes = _with_carried(votes, carried, world_all, hiders, K[v], c2w[v], shape, s, config)
+                mine = merge_planes(planes.get(v), kept.get(v, PlanePriors.empty()))
+                mine = merge_planes(mine, added.get(v, PlanePriors.empty()))
+                taken = _cells(mine, h, w, s)
+                floors = paint_floor_regions(*votes, K[v], c2w[v], found, floor_at, labels, s, config, taken)
+                if config.floor_inside_extent:
+                    floors = inside_extents(floors, v)
+                if not len(floors.depth):
+                    continue
+                more = walls(v, labels, merge_planes(mine, floors), taken)
+                floors = floors.subset(~_cells(more, h, w, s)[_cell_rows(floors, h, w, s)])
+                added[v] = merge_planes(added.get(v), merge_planes(more, floors))
+                floors_now.append(floors)
+                carried_now.append(_world(floors, K[v], c2w[v]))
+            if not floors_now:
+                break
+            carried = (
+                np.concatenate([carried[0], *(f.certainty for f in floors_now)]),
+                np.concatenate([carried[1], *carried_now]),
+            )
     out = dict(planes)
     for d in (kept, clean(added, seen)):
         for v, pl in d.items():

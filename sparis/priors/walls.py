@@ -6,9 +6,9 @@ whose plane priors lie on the floor plane) is taken to be a vertical wall: the r
 meet the floor plane at its contact points, the wall's normal is the horizontal main direction along
 which those points agree best, its offset their median; every cell of the region gets the depth where
 its ray meets that wall. The floor is the scene plane (:mod:`sparis.priors.scene_planes`) facing up
-(the cameras' mean up axis) below every camera. A wrong wall is caught by the free-space check that
-follows (:func:`~sparis.priors.planes.drop_free_space_regions`). World frame for the planes, the view's
-camera frame (OpenCV axes) for its cells, metres.
+(the world's up from the cameras' level x axes, :func:`cameras_up`) below every camera. A wrong wall
+is caught by the free-space check that follows (:func:`~sparis.priors.planes.drop_free_space_regions`).
+World frame for the planes, the view's camera frame (OpenCV axes) for its cells, metres.
 """
 
 from __future__ import annotations
@@ -41,9 +41,24 @@ class WallConfig:
     certainty: float = 0.25  #: the painted cells' certainty
 
 
-def cameras_up(c2w: np.ndarray) -> np.ndarray:
-    """``(3,)`` the cameras' mean up axis (their mean -y axis, OpenCV; ``c2w (V, 4, 4)``), unit."""
-    up = -c2w[:, :3, 1].mean(0)
+def cameras_up(c2w: np.ndarray, min_spread: float = 0.05) -> np.ndarray:
+    """``(3,)`` the world's up axis from the cameras (``c2w (V, 4, 4)``, OpenCV axes), unit.
+
+    People hold cameras level, so up is the direction most orthogonal to every camera's x axis (the
+    least eigenvector of their second moment), signed to agree with the cameras' mean -y axis. Their
+    mean -y axis alone tilts with the cameras' pitch: on a half-walk round the TUM cabinet, looking
+    down at it, it lay 30 degrees off the floor's normal. Where the x axes do not spread (a walk in
+    one direction; their second eigenvalue under ``min_spread``), up is the mean -y axis with its part
+    along their dominant x direction taken out."""
+    minus_y = -c2w[:, :3, 1].mean(0)
+    x = c2w[:, :3, 0]
+    values, vectors = np.linalg.eigh(x.T @ x / max(len(x), 1))
+    if values[1] >= min_spread:
+        up = vectors[:, 0]
+    else:
+        along = vectors[:, 2]
+        up = minus_y - (minus_y @ along) * along
+    up = up * (1.0 if float(up @ minus_y) >= 0 else -1.0)
     return up / max(float(np.linalg.norm(up)), 1e-12)
 
 
@@ -56,7 +71,7 @@ def floor_index(
     planes: np.ndarray, c2w: np.ndarray, config: WallConfig, points: np.ndarray | None = None
 ) -> int | None:
     """Which of the scene ``planes`` ``(P, 5)`` (``n . X = d``, inliers) is the floor: the one with most
-    inliers whose normal is within ``max_floor_deg`` of the cameras' up (:func:`cameras_up`, ``c2w
+    inliers whose normal is within ``max_floor_deg`` of the world's up (:func:`cameras_up`, ``c2w
     (V, 4, 4)``), below every camera and, given the prior ``points (N, 3)``, with at most
     ``max_below_share`` of them under it (nothing a camera sees lies under the floor: a walk round a
     cabinet whose floor gave few priors found the cabinet's top instead); None when none is."""

@@ -236,3 +236,30 @@ def test_the_floor_pass_paints_past_the_extent_of_the_floors_priors_unless_told_
     _, anywhere, _ = _floor_pass(FLOOR_PASS)
     assert FLOOR_PASS.extent_margin_m == 0.05 and not FLOOR_PASS.floor_inside_extent
     assert anywhere == _steep_floor_cells(FLOOR_PASS) and len(anywhere) > len(clipped)
+
+
+def test_the_floor_other_views_painted_votes_once_a_cell_where_this_view_sees_it_first():
+    from sparis.priors.scene_planes import _with_carried
+
+    # floor points (y = 1) at four pixels: two in cell (6, 2), one in (6, 7), one in (5, 10) with a
+    # prior of some view in front of it at half its depth
+    px = np.array([[20.5, 52.5], [21.5, 53.5], [60.5, 52.5], [84.5, 44.5]])
+    z = _floor_z(px)
+    world = np.c_[(px - K[:2, 2]) / K[0, 0] * z[:, None], z]
+    assert np.allclose(world[:, 1], 1.0)
+    carried = (np.array([0.3, 0.3, 0.4, 0.5], np.float32), world)
+    in_front = world[3:] * 0.5
+    own = (np.array([[48.5, 60.5]]), np.array([1.8]), np.array([0.9]))
+    pixel, depth, cert = _with_carried(
+        own, carried, in_front, np.zeros((0, 3)), K, np.eye(4), (H, W), 8, FLOOR_PASS
+    )
+    assert len(depth) == 3  # the view's own vote, then one for cell (6, 2) and one for (6, 7)
+    np.testing.assert_allclose(pixel[0], [48.5, 60.5])
+    assert {(int(y // 8), int(x // 8)) for x, y in pixel[1:]} == {(6, 2), (6, 7)}
+    np.testing.assert_allclose(depth[1:], _floor_z(pixel[1:]), rtol=1e-6)
+    np.testing.assert_allclose(sorted(cert.tolist()), [0.3, 0.4, 0.9], rtol=1e-6)  # the carried ones'
+    assert cert[0] == 0.9
+    # a plane prior of any view in front hides the floor too
+    hider = world[2:3] * 0.5
+    _, depth, _ = _with_carried(own, carried, in_front, hider, K, np.eye(4), (H, W), 8, FLOOR_PASS)
+    assert len(depth) == 2

@@ -12,6 +12,7 @@ from sparis.priors.walls import (
     WALL_LABEL,
     WallConfig,
     below_floor,
+    cameras_up,
     drop_below_floor,
     floor_line_rows,
     floor_plane,
@@ -35,6 +36,34 @@ def test_the_floor_is_the_upward_plane_below_every_camera():
     )
     np.testing.assert_allclose(floor_plane(planes, C2W[None], WallConfig()), [0, 0, 1, 0])
     assert floor_plane(planes[[0]], C2W[None], WallConfig()) is None  # no upward plane
+
+
+def _pitched(yaw_deg: float, pitch_deg: float) -> np.ndarray:
+    """A level camera (x axis horizontal) turned by ``yaw_deg`` about world z, looking ``pitch_deg`` down."""
+    yaw, pitch = np.deg2rad(yaw_deg), np.deg2rad(pitch_deg)
+    forward = np.array([np.cos(pitch) * np.cos(yaw), np.cos(pitch) * np.sin(yaw), -np.sin(pitch)])
+    x = np.array([np.sin(yaw), -np.cos(yaw), 0.0])
+    c2w = np.eye(4)
+    c2w[:3, :3] = np.stack([x, np.cross(forward, x), forward], 1)  # y = z cross x: down, in the image
+    return c2w
+
+
+def test_the_worlds_up_is_orthogonal_to_level_cameras_x_axes_whatever_their_pitch():
+    assert np.allclose(_pitched(90, 0)[:3, :3], C2W[:3, :3])  # the test camera, by the same rule
+    # half a walk round an object, every camera 45 degrees down: their mean -y lies atan(2 / pi) =
+    # 32.5 degrees off, past the floor test's 25
+    arc = np.stack([_pitched(yaw, 45) for yaw in range(0, 181, 15)])
+    minus_y = -arc[:, :3, 1].mean(0)
+    tilt = np.degrees(np.arccos(minus_y[2] / np.linalg.norm(minus_y)))
+    assert tilt > WallConfig().max_floor_deg
+    np.testing.assert_allclose(cameras_up(arc), [0, 0, 1], atol=1e-9)
+    # a walk in one direction (the x axes all alike): the mean -y less its part along x
+    line = np.stack([_pitched(90, 35)] * 4)
+    expect = -line[0, :3, 1]
+    np.testing.assert_allclose(cameras_up(line), expect / np.linalg.norm(expect), atol=1e-9)
+    # the sign is the cameras' -y: the same cameras turned upside down (y and z flipped) give -z
+    flipped = arc * np.array([1, -1, -1, 1])[None, None, :]
+    np.testing.assert_allclose(cameras_up(flipped), [0, 0, -1], atol=1e-9)
 
 
 def test_a_plain_region_resting_on_the_floor_becomes_the_wall_through_its_floor_line():
