@@ -39,8 +39,8 @@ from sparis.priors.walls import (
     drop_below_floor,
     floor_cells,
     floor_index,
-    floor_plane,
     paint_walls,
+    upward,
 )
 
 #: region labels of scene planes start here (a view's own region labels are grid-cell indices, below)
@@ -649,13 +649,13 @@ def add_scene_planes(
     certainty = np.concatenate([p.certainty for p in with_priors])
     found = find_scene_planes(world_all, depth, normals_all, directions, config)
     cams = c2w[[p.view for p in with_priors]]
-    wall_config = config.walls or WallConfig()
-    if floor_index(found, cams, wall_config, world_all) is None:
-        lowest = floor_by_height(world_all, depth, directions, cams, config, wall_config)
-        found = found if lowest is None else np.vstack([found, lowest])
+    floor_at = floor_index(found, cams, config.walls or WallConfig(), world_all)
+    if floor_at is None:  # floor_by_height checks what floor_index does: the new row is the floor
+        lowest = floor_by_height(world_all, depth, directions, cams, config, config.walls or WallConfig())
+        if lowest is not None:
+            found, floor_at = np.vstack([found, lowest]), len(found)
     extents = plane_extents(world_all, depth, normals_all, found, directions, config)
-    floor = floor_plane(found, cams, config.walls, world_all) if config.walls else None
-    floor_at = floor_index(found, cams, wall_config, world_all)
+    floor = upward(found[floor_at], cams) if config.walls and floor_at is not None else None
     s = plane_config.stride
     h, w = shape[0] // s, shape[1] // s
     margin, share = plane_config.free_margin, plane_config.max_free_fraction
@@ -707,14 +707,16 @@ def add_scene_planes(
             [_world(pl, K[v], c2w[v]) for d in (planes, kept) for v, pl in d.items() if len(pl.depth)]
             or [np.zeros((0, 3))]
         )
+        own = {}  # each view's votes: the priors it sees that no plane prior hides
+        for v in regions:
+            idx, px, z = seen_points[v]
+            shown = not_hidden(px, z, hiders, K[v], c2w[v], shape, s, config.zbuffer_rel)
+            own[v] = (px[shown], z[shown], certainty[idx][shown])
         carried = np.zeros(0, np.float32), np.zeros((0, 3))  # the floor painted so far: certainty, world
         for _ in range(config.floor_rounds):
-            floors_now: list[PlanePriors] = []
-            carried_now: list[np.ndarray] = []
+            cert_now, world_now = [], []
             for v, labels in regions.items():
-                idx, px, z = seen_points[v]
-                shown = not_hidden(px, z, hiders, K[v], c2w[v], shape, s, config.zbuffer_rel)
-                votes = (px[shown], z[shown], certainty[idx][shown])
+                votes = own[v]
                 if len(carried[1]):  # the floor other views painted, where this view sees it first
                     votes = _with_carried(votes, carried, world_all, hiders, K[v], c2w[v], shape, s, config)
                 mine = merge_planes(planes.get(v), kept.get(v, PlanePriors.empty()))
@@ -728,14 +730,11 @@ def add_scene_planes(
                 more = walls(v, labels, merge_planes(mine, floors), taken)
                 floors = floors.subset(~_cells(more, h, w, s)[_cell_rows(floors, h, w, s)])
                 added[v] = merge_planes(added.get(v), merge_planes(more, floors))
-                floors_now.append(floors)
-                carried_now.append(_world(floors, K[v], c2w[v]))
-            if not floors_now:
+                cert_now.append(floors.certainty)
+                world_now.append(_world(floors, K[v], c2w[v]))
+            if not world_now:
                 break
-            carried = (
-                np.concatenate([carried[0], *(f.certainty for f in floors_now)]),
-                np.concatenate([carried[1], *carried_now]),
-            )
+            carried = np.concatenate([carried[0], *cert_now]), np.concatenate([carried[1], *world_now])
     out = dict(planes)
     for d in (kept, clean(added, seen)):
         for v, pl in d.items():

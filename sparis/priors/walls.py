@@ -97,10 +97,13 @@ def floor_plane(
 ) -> np.ndarray | None:
     """The floor (:func:`floor_index`) as ``(4,)`` ``(n, d)`` with ``n`` pointing up, or None."""
     i = floor_index(planes, c2w, config, points)
-    if i is None:
-        return None
-    s = np.sign(float(planes[i, :3] @ cameras_up(c2w)))
-    return np.concatenate([s * planes[i, :3], [s * planes[i, 3]]])
+    return None if i is None else upward(planes[i], c2w)
+
+
+def upward(plane: np.ndarray, c2w: np.ndarray) -> np.ndarray:
+    """``(4,)`` the plane row ``(n, d, ...)`` as ``(n, d)`` with ``n`` toward :func:`cameras_up`."""
+    s = np.sign(float(plane[:3] @ cameras_up(c2w)))
+    return np.concatenate([s * plane[:3], [s * plane[3]]])
 
 
 def below_floor(
