@@ -12,10 +12,13 @@
   kind's points against the GT mesh (``surface_accuracy``: distance to the GT surface, the issue's
   measure, at most 20,000 points a kind; ``surface_targets_met`` for the triangulated ones); and the
   depth priors of all kinds each view gets (``all_kinds`` per view, ``all_kinds_targets_met``: every
-  kind meets the accuracy targets and each view has 500 of them together).
+  kind meets the accuracy targets and each view has 500 of them together); and the floor the priors
+  stage found against the GT mesh's floor (``floor``, benchmarks.floor: its angle, the GT floor's
+  height over it, by distance from the cameras). ``--captured --windows``: the cabinet's two halves of
+  19 views (benchmarks.reconstruct ``--windows``) instead.
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
-or ``python -m benchmarks.priors --captured [--only cabinet]``. Prints one JSON document.
+or ``python -m benchmarks.priors --captured [--only cabinet | --windows]``. Prints one JSON document.
 """
 
 from __future__ import annotations
@@ -66,8 +69,11 @@ def surface_accuracy(points: np.ndarray, mesh, samples: int = SURFACE_SAMPLES) -
     }
 
 
-def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
-    """One captured scene through the job's stages up to the priors; their accuracy per view."""
+def captured_row(
+    kind: str, seed: int, views: int, folder: Path, window: tuple[int, int] | None = None
+) -> dict:
+    """One captured scene through the job's stages up to the priors; their accuracy per view (the
+    cabinet: only frames ``window`` (first, stop) when given)."""
     import trimesh
 
     from benchmarks.scenes import cabinet_scene, pose_errors, toy_scene, true_depth
@@ -80,7 +86,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
     from sparis.priors.codec import read_priors
 
     if kind == "cabinet":
-        scene = cabinet_scene(folder / "data", views=views)
+        scene = cabinet_scene(folder / "data", views=views, window=window)
     else:
         scene = toy_scene(folder / "data", seed, views, realistic=True)
     sampling, priors, recon = configs(parse_options({"views": scene.views} if scene.views else {}))
@@ -122,6 +128,7 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         ]
         surface[kind] = surface_accuracy(np.concatenate(pts) if pts else np.zeros((0, 3)), gt_mesh)
         surface[kind]["beyond_range"] = int(sum((~m).sum() for m in near.values()))
+    floor = _floor(bundle, gt_mesh, scene.far)
     counts = [len(p.depth) for p in views_priors.values()]
     stereo_counts = [len(p.depth) for p in stored.stereo.values()]
     every_kind = depth_priors_per_view(stored)
@@ -158,10 +165,25 @@ def captured_row(kind: str, seed: int, views: int, folder: Path) -> dict:
         "min_all_kinds_per_view": min(every_kind.values(), default=0),
         "median_all_kinds_per_view": float(statistics.median(every_kind.values())) if every_kind else 0.0,
         "all_kinds_targets_met": all_kinds_met(surface, every_kind),
+        "floor": floor,
         "poses": {**bundle.pose_info(), **pose_error},
         "targets_met": _meets_targets(pooled, counts),
         "views": rows,
     }
+
+
+def _floor(bundle, gt_mesh, far: float) -> dict | None:
+    """The priors stage's floor against the GT mesh's floor (benchmarks.floor); None: no floor found."""
+    from benchmarks.floor import floor_report, gt_floor, seen_by
+
+    found = prior_info(bundle)["summary"].get("scene_planes", {}).get("floor")
+    if found is None:
+        return None
+    floor = np.asarray(found, float)
+    points = gt_floor(gt_mesh, floor)
+    views = bundle.sampling().selected
+    distance = seen_by(points, bundle.K[views], bundle.c2w[views], bundle.image_size, far)
+    return {"found": found, **floor_report(floor, points, distance)}
 
 
 def depth_priors_per_view(stored) -> dict[int, int]:
@@ -211,10 +233,16 @@ def _stereo_density(bundle, counts: list[int], config) -> float | None:
     return round(sum(counts) / (len(counts) * (width // scale) * (height // scale)), 4)
 
 
-def captured(only: str | None, views: int) -> None:
+def captured(only: str | None, views: int, windows: bool = False) -> None:
+    from benchmarks.reconstruct import WINDOW_VIEWS, WINDOWS
+
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for kind, seed in CAPTURED:
+        if windows:
+            for first, stop in WINDOWS:
+                folder = Path(tmp) / f"cabinet-{first}-{stop}"
+                rows.append(captured_row("cabinet", 0, WINDOW_VIEWS, folder, (first, stop)))
+        for kind, seed in [] if windows else CAPTURED:
             if only and only not in (kind, f"{kind}-{seed}"):
                 continue
             rows.append(captured_row(kind, seed, views, Path(tmp) / f"{kind}-{seed}"))
@@ -222,7 +250,11 @@ def captured(only: str | None, views: int) -> None:
         json.dumps(
             {
                 "benchmark": "priors --captured",
-                "config": {"views": views, "options": "defaults (xfeat, angular filter)"},
+                "config": {
+                    "views": WINDOW_VIEWS if windows else views,
+                    "windows": WINDOWS if windows else None,
+                    "options": "defaults (xfeat, angular filter)",
+                },
                 "targets": CAPTURED_TARGETS,
                 "scenes": rows,
                 "all_targets_met": all(r["targets_met"] for r in rows),
@@ -237,6 +269,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--captured", action="store_true", help="realistic toys and the cabinet")
     parser.add_argument("--only", help="with --captured: realistic, realistic-8, cabinet, ...")
+    parser.add_argument(
+        "--windows", action="store_true", help="with --captured: the cabinet's two halves (19 views each)"
+    )
     parser.add_argument("--seeds", type=int, nargs="+", default=[7, 8, 9])
     parser.add_argument("--views", type=int, default=20)
     parser.add_argument("--runs", type=int, default=3)
@@ -245,7 +280,7 @@ def main() -> None:
     parser.add_argument("--max-keypoints", type=int, default=4096)
     args = parser.parse_args()
     if args.captured:
-        captured(args.only, args.views)
+        captured(args.only, args.views, args.windows)
         return
     config = PriorConfig(
         matcher=MatcherConfig(

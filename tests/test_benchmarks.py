@@ -123,3 +123,43 @@ def test_cabinet_window_keeps_its_frames_in_capture_order(tmp_path):
     everything = cabinet_scene(tmp_path / "all", views=19)
     assert scene.names == everything.names[first:stop]
     np.testing.assert_array_equal(scene.c2w, everything.c2w[first:stop])
+
+
+def _down_camera(x: float, y: float, height: float) -> np.ndarray:
+    """A camera at ``(x, y, height)`` looking straight down (OpenCV axes: z forward is world -z)."""
+    c2w = np.eye(4)
+    c2w[:3, :3] = np.array([[1.0, 0, 0], [0, -1, 0], [0, 0, -1]]).T  # columns: x, y, z axes
+    c2w[:3, 3] = [x, y, height]
+    return c2w
+
+
+def test_floor_measure_by_hand():
+    from benchmarks.floor import floor_report, gt_floor, robust_plane, seen_by
+
+    # the GT floor z = 0, a 4 x 4 m square; a found floor tilted 1 degree about the x axis
+    corners = np.array([[-2.0, -2, 0], [2, -2, 0], [2, 2, 0], [-2, 2, 0]])
+    square = trimesh.Trimesh(corners, [[0, 1, 2], [0, 2, 3]], process=False)
+    tilt = np.deg2rad(1.0)
+    found = np.array([0.0, -np.sin(tilt), np.cos(tilt), 0.0])
+    # a 1 m high wall standing across the floor: its faces in the 15 cm band are vertical, no floor
+    with_wall = trimesh.util.concatenate([square, trimesh.creation.box(extents=[4, 0.01, 1])])
+    points = gt_floor(with_wall, found, samples=40_000)
+    assert len(points) > 10_000 and np.abs(points[:, 2]).max() < 1e-9
+    K = np.array([[[100.0, 0, 100], [0, 100, 100], [0, 0, 1]]])
+    dist = seen_by(points, K, _down_camera(0, 0, 3.0)[None], (200, 200), far=10.0)
+    # 3 m down sees |x|, |y| < 3: the whole square, each point sqrt(9 + x^2 + y^2) away
+    np.testing.assert_allclose(dist, np.sqrt(9 + (points[:, :2] ** 2).sum(1)), rtol=1e-9)
+    assert np.isinf(seen_by(points, K, _down_camera(0, 0, 3.0)[None], (200, 200), far=2.0)).all()
+    report = floor_report(found, points, dist)
+    assert report["angle_deg"] == pytest.approx(1.0, abs=1e-3)
+    # the GT floor lies |y| sin(1 deg) off the found one; |y| is uniform on [0, 2]: median 1 m -> 1.75 cm
+    assert report["median_abs_m"] == pytest.approx(np.sin(tilt), abs=1e-3)
+    assert report["within_2cm"] == pytest.approx(0.02 / np.sin(tilt) / 2, abs=0.02)
+    assert report["within_5cm"] == 1.0 and report["gt_plane_median_abs_m"] < 1e-4
+    # the profile: every point 3.0-3.5 m from the camera (sqrt(9 + 8) = 4.12 m at the corners)
+    assert set(report["height_by_camera_distance_m"]) == {"3-3.5", "3.5-4", "4-100"}
+    # robust_plane ignores a few points 30 cm up (a box on the floor)
+    clutter = np.concatenate([points, points[:100] + np.array([0, 0, 0.3])])
+    plane = robust_plane(clutter)
+    np.testing.assert_allclose(np.abs(plane[:3]), [0, 0, 1], atol=1e-3)
+    assert abs(plane[3]) < 1e-3

@@ -108,6 +108,7 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         estimated = {v: estimator.estimate(bundle.image(v)).astype(np.float16) for v in views}
     normal_source = "onnx" if estimated else ("input" if bundle.has_extra("normals") else "none")
     planes: dict[int, PlanePriors] = {}
+    scene_planes: dict[str, Any] = {"planes": [], "floor": None}
     stride = config.stereo.plane_stride if config.stereo is not None else 0
     fitted = with_stereo(priors, stereo, stride) if stride else priors
     if config.planes and normal_source == "none" and config.geometry_normals:
@@ -121,9 +122,10 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         planes = view_plane_priors(fitted, maps, images, K, c2w, plane_config, by_colour) if maps else {}
         if geo.scene_planes is not None:
             shape = next(iter(images.values())).shape[:2]
-            planes, _ = add_scene_planes(
+            planes, found, floor = add_scene_planes(
                 planes, fitted, K, c2w, directions, shape, plane_config, geo.scene_planes, images
             )
+            scene_planes = _scene_plane_summary(found, floor)
     elif config.planes:
         planes = bundle_plane_priors(bundle, fitted, views, estimated, config.planes)
     if fitted is not priors:
@@ -137,10 +139,18 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     summary["uncertain_dropped"] = uncertain
     summary["plane_prior_pixels"] = int(sum(len(p.depth) for p in planes.values()))
     summary["stereo"] = _stereo_summary(bundle, stereo)
+    summary["scene_planes"] = scene_planes
     prior_set = PriorSet({p.view: p for p in priors}, planes, estimated, stereo=stereo)
     info = {"config": asdict(config), "seconds": round(seconds, 3), "view_stats": stats, "summary": summary}
     write_priors(bundle, prior_set, info)
     return summary
+
+
+def _scene_plane_summary(found: np.ndarray, floor: np.ndarray | None) -> dict[str, Any]:
+    """The scene planes ``(P, 5)`` rows ``(n, d, inliers)`` and the floor ``(4,)`` ``(n, d)`` (n up,
+    world frame, metres) as JSON: what a benchmark holds against a GT floor."""
+    rows = [[*np.round(r[:4], 6).tolist(), int(r[4])] for r in found]
+    return {"planes": rows, "floor": None if floor is None else np.round(floor, 6).tolist()}
 
 
 def with_stereo(priors: list[ViewPriors], stereo: dict[int, StereoPriors], stride: int) -> list[ViewPriors]:

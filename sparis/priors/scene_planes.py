@@ -617,7 +617,7 @@ def add_scene_planes(
     plane_config: PlaneConfig,
     config: ScenePlaneConfig,
     images: dict[int, np.ndarray] | None = None,
-) -> tuple[dict[int, PlanePriors], np.ndarray]:
+) -> tuple[dict[int, PlanePriors], np.ndarray, np.ndarray | None]:
     """Every view's plane priors with the scene planes painted into the cells they leave, after the
     free-space check of :func:`~sparis.priors.planes.drop_free_space_regions`.
 
@@ -633,11 +633,13 @@ def add_scene_planes(
             directions ``(D, 3)``: the scene's main directions, world frame; shape: images' ``(H, W)``;
             images: view -> ``(H, W, 3)`` colours for :func:`paint_regions` (None: cells near priors only).
     Returns:
-        the merged plane priors and the scene planes ``(P, 5)`` (:func:`find_scene_planes`).
+        the merged plane priors, the scene planes ``(P, 5)`` (:func:`find_scene_planes`, with the floor
+        found by height appended when step 1 found none) and the floor ``(4,)`` ``(n, d)``, ``n`` up
+        (None: no floor).
     """
     with_priors = [p for p in priors if len(p.depth)]
     if not with_priors or not len(directions):
-        return planes, np.zeros((0, 5))
+        return planes, np.zeros((0, 5)), None
     world, normals = [], []
     for p in with_priors:
         cam = _camera_rays(K[p.view], p.pixel) * p.depth[:, None]
@@ -655,7 +657,8 @@ def add_scene_planes(
         if lowest is not None:
             found, floor_at = np.vstack([found, lowest]), len(found)
     extents = plane_extents(world_all, depth, normals_all, found, directions, config)
-    floor = upward(found[floor_at], cams) if config.walls and floor_at is not None else None
+    up_floor = upward(found[floor_at], cams) if floor_at is not None else None
+    floor = up_floor if config.walls else None  # the walls' and the below-floor checks' floor
     s = plane_config.stride
     h, w = shape[0] // s, shape[1] // s
     margin, share = plane_config.free_margin, plane_config.max_free_fraction
@@ -739,4 +742,4 @@ def add_scene_planes(
     for d in (kept, clean(added, seen)):
         for v, pl in d.items():
             out[v] = merge_planes(out.get(v), pl)
-    return out, found
+    return out, found, up_floor

@@ -1,0 +1,93 @@
+"""The floor the priors stage found (its scene planes' floor, ``summary["scene_planes"]["floor"]``) held
+against the GT mesh's floor: how far the GT floor the views see lies from that plane, how planar the GT
+floor itself is, and how its height over the found floor changes with the distance from the cameras.
+
+A floor plane 1 degree off lies 5 cm off at 3 m, and on the TUM cabinet's windows the floor is most of
+the ground truth, so this decides their F. A sensor's depth bias that grows with range bends a fused GT
+floor into a dome round the cameras, which no plane follows: the profile by distance tells the two
+apart. World frame, metres; ``floor`` is ``(n, d)`` with ``n . X = d`` and ``n`` up.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+#: GT faces within this angle of the found floor's normal and ...
+FLOOR_DEG = 15.0
+#: ... within this height of it are the GT floor
+FLOOR_BAND_M = 0.15
+#: the GT floor's height over the found floor is reported by distance to the nearest camera seeing it
+DISTANCE_EDGES = (0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 100.0)
+
+
+def seen_by(
+    points: np.ndarray, K: np.ndarray, c2w: np.ndarray, size: tuple[int, int], far: float
+) -> np.ndarray:
+    """``(N,)`` distance from each of ``points (N, 3)`` to the nearest camera that sees it (in its image,
+    z-depth 0.05 to ``far``; OpenCV axes, ``K (V, 3, 3)``, ``c2w (V, 4, 4)``, ``size`` (width, height)),
+    ``inf`` where none does."""
+    best = np.full(len(points), np.inf)
+    for k, t in zip(K, c2w, strict=True):
+        cam = (points - t[:3, 3]) @ t[:3, :3]
+        z = cam[:, 2]
+        uv = cam[:, :2] / np.maximum(z[:, None], 1e-9) * np.diag(k)[:2] + k[:2, 2]
+        inside = (uv >= 0).all(1) & (uv[:, 0] < size[0]) & (uv[:, 1] < size[1]) & (z > 0.05) & (z <= far)
+        best = np.where(inside, np.minimum(best, np.linalg.norm(points - t[:3, 3], axis=1)), best)
+    return best
+
+
+def robust_plane(points: np.ndarray, scale: float = 0.01, rounds: int = 8) -> np.ndarray:
+    """``(4,)`` ``(n, d)`` the plane through ``points (N, 3)``, N >= 3, by least squares reweighted with
+    Cauchy weights of scale ``scale`` metres (what lies off the floor fades out); ``n`` has a positive
+    largest component's sign as the first fit gives it (callers orient it)."""
+    w = np.ones(len(points))
+    n, d = np.array([0.0, 0.0, 1.0]), 0.0
+    for _ in range(rounds):
+        c = (w[:, None] * points).sum(0) / w.sum()
+        n = np.linalg.svd((points - c) * np.sqrt(w[:, None]), full_matrices=False)[2][-1]
+        d = float(n @ c)
+        w = 1.0 / (1.0 + ((points @ n - d) / scale) ** 2)
+    return np.concatenate([n, [d]])
+
+
+def gt_floor(mesh, floor: np.ndarray, samples: int = 200_000) -> np.ndarray:
+    """``(M, 3)`` points of the GT ``mesh``'s floor near the found ``floor`` (:data:`FLOOR_DEG`,
+    :data:`FLOOR_BAND_M`), drawn evenly over its surface (seeded)."""
+    import trimesh
+
+    points, faces = trimesh.sample.sample_surface_even(mesh, samples, seed=0)
+    n, d = floor[:3], floor[3]
+    flat = np.abs(mesh.face_normals[faces] @ n) > np.cos(np.deg2rad(FLOOR_DEG))
+    return points[flat & (np.abs(points @ n - d) < FLOOR_BAND_M)]
+
+
+def floor_report(floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray) -> dict:
+    """The found ``floor`` ``(4,)`` against the GT floor points the views see (``gt_points (M, 3)``, each
+    ``distance (M,)`` from its nearest seeing camera, :func:`seen_by`)."""
+    seen = np.isfinite(distance)
+    pts, dist = gt_points[seen], distance[seen]
+    if len(pts) < 3:
+        return {"gt_points": len(pts)}
+    n, d = floor[:3] / np.linalg.norm(floor[:3]), floor[3] / np.linalg.norm(floor[:3])
+    gt = robust_plane(pts)
+    gt = gt if gt[:3] @ n >= 0 else -gt
+    height = pts @ n - d  # the GT floor over the found floor
+    own = np.abs(pts @ gt[:3] - gt[3])  # the GT floor off its own plane
+    profile = {}
+    for lo, hi in itertools.pairwise(DISTANCE_EDGES):
+        m = (dist >= lo) & (dist < hi)
+        if m.sum() >= 20:
+            median = round(float(np.median(height[m])), 4)
+            profile[f"{lo:g}-{hi:g}"] = {"points": int(m.sum()), "median_m": median}
+    return {
+        "gt_points": len(pts),
+        "angle_deg": round(float(np.degrees(np.arccos(np.clip(gt[:3] @ n, -1.0, 1.0)))), 3),
+        "median_abs_m": round(float(np.median(np.abs(height))), 4),
+        "within_2cm": round(float((np.abs(height) < 0.02).mean()), 4),
+        "within_5cm": round(float((np.abs(height) < 0.05).mean()), 4),
+        "gt_plane_median_abs_m": round(float(np.median(own)), 4),
+        "gt_plane_within_5cm": round(float((own < 0.05).mean()), 4),
+        "height_by_camera_distance_m": profile,
+    }
