@@ -18,8 +18,11 @@ import numpy as np
 FLOOR_DEG = 15.0
 #: ... within this height of it are the GT floor
 FLOOR_BAND_M = 0.15
-#: the GT floor's height over the found floor is reported by distance to the nearest camera seeing it
+#: the GT floor's height over the found floor is reported by distance to the nearest camera seeing it,
+#: the true depth over the floor's plane priors' depth by their depth (metres)
 DISTANCE_EDGES = (0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 100.0)
+#: plane priors within this distance of the found floor are its cells
+ON_FLOOR_M = 0.01
 
 
 def seen_by(
@@ -91,3 +94,17 @@ def floor_report(floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray)
         "gt_plane_within_5cm": round(float((own < 0.05).mean()), 4),
         "height_by_camera_distance_m": profile,
     }
+
+
+def ratio_by_depth(prior: np.ndarray, truth: np.ndarray, min_count: int = 20) -> dict:
+    """The true depth over the prior depth (``(N,)`` each; a true depth of 0, a sensor hole, is left
+    out), its median per bin of :data:`DISTANCE_EDGES` of the prior depth: 1.0 where the two agree, and
+    rising with depth where the sensor's depth bias grows with range (or the prior's plane tilts away)."""
+    ok = truth > 0
+    prior, ratio = prior[ok], truth[ok] / prior[ok]
+    out = {}
+    for lo, hi in itertools.pairwise(DISTANCE_EDGES):
+        m = (prior >= lo) & (prior < hi)
+        if m.sum() >= min_count:
+            out[f"{lo:g}-{hi:g}"] = {"points": int(m.sum()), "median": round(float(np.median(ratio[m])), 4)}
+    return out

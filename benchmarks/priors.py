@@ -128,7 +128,8 @@ def captured_row(
         ]
         surface[kind] = surface_accuracy(np.concatenate(pts) if pts else np.zeros((0, 3)), gt_mesh)
         surface[kind]["beyond_range"] = int(sum((~m).sum() for m in near.values()))
-    floor = _floor(bundle, gt_mesh, scene.far)
+    plane_truth = {v: truth[names[v]] for v in stored.plane if names[v] in truth}
+    floor = _floor(bundle, gt_mesh, scene.far, stored.plane, plane_truth)
     counts = [len(p.depth) for p in views_priors.values()]
     stereo_counts = [len(p.depth) for p in stored.stereo.values()]
     every_kind = depth_priors_per_view(stored)
@@ -172,9 +173,13 @@ def captured_row(
     }
 
 
-def _floor(bundle, gt_mesh, far: float) -> dict | None:
-    """The priors stage's floor against the GT mesh's floor (benchmarks.floor); None: no floor found."""
-    from benchmarks.floor import floor_report, gt_floor, seen_by
+def _floor(bundle, gt_mesh, far: float, planes: dict, truth: dict[int, np.ndarray]) -> dict | None:
+    """The priors stage's floor against the GT mesh's floor (benchmarks.floor), and the true depth over
+    the depth of the plane priors on it (``planes``: view -> PlanePriors, ``truth``: view -> true depth
+    map); None: no floor found."""
+    from benchmarks.floor import ON_FLOOR_M, floor_report, gt_floor, ratio_by_depth, seen_by
+    from sparis.metrics.depth import depth_at
+    from sparis.priors.build import pixel_points_world
 
     found = prior_info(bundle)["summary"].get("scene_planes", {}).get("floor")
     if found is None:
@@ -183,7 +188,16 @@ def _floor(bundle, gt_mesh, far: float) -> dict | None:
     points = gt_floor(gt_mesh, floor)
     views = bundle.sampling().selected
     distance = seen_by(points, bundle.K[views], bundle.c2w[views], bundle.image_size, far)
-    return {"found": found, **floor_report(floor, points, distance)}
+    prior, true = [np.zeros(0)], [np.zeros(0)]
+    for v, pl in planes.items():
+        if v in truth and len(pl.depth):
+            world = pixel_points_world(v, pl.pixel, pl.depth, bundle.K, bundle.c2w)
+            on = np.abs(world @ floor[:3] - floor[3]) < ON_FLOOR_M
+            prior.append(pl.depth[on].astype(float))
+            true.append(depth_at(pl.pixel[on], truth[v]))
+    ratio = ratio_by_depth(np.concatenate(prior), np.concatenate(true))
+    report = floor_report(floor, points, distance)
+    return {"found": found, **report, "truth_over_floor_priors_by_depth_m": ratio}
 
 
 def depth_priors_per_view(stored) -> dict[int, int]:

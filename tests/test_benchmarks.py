@@ -163,3 +163,14 @@ def test_floor_measure_by_hand():
     plane = robust_plane(clutter)
     np.testing.assert_allclose(np.abs(plane[:3]), [0, 0, 1], atol=1e-3)
     assert abs(plane[3]) < 1e-3
+
+
+def test_true_depth_over_prior_depth_by_depth_by_hand():
+    from benchmarks.floor import ratio_by_depth
+
+    prior = np.array([1.2] * 20 + [3.2] * 20 + [3.3])
+    truth = np.concatenate([np.full(20, 1.2), np.full(10, 3.2 * 1.02), np.full(10, 3.2 * 1.03), [0.0]])
+    out = ratio_by_depth(prior, truth)
+    # the sensor hole (0) is left out; 3.0-3.5 m: ten at 1.02 and ten at 1.03, median 1.025
+    assert out == {"1-1.5": {"points": 20, "median": 1.0}, "3-3.5": {"points": 20, "median": 1.025}}
+    assert ratio_by_depth(prior[:5], truth[:5]) == {}  # under 20 a bin is not reported
