@@ -31,14 +31,25 @@ def seen_by(
     """``(N,)`` distance from each of ``points (N, 3)`` to the nearest camera that sees it (in its image,
     z-depth 0.05 to ``far``; OpenCV axes, ``K (V, 3, 3)``, ``c2w (V, 4, 4)``, ``size`` (width, height)),
     ``inf`` where none does."""
+    from sparis.metrics.visibility import project_points
+
     best = np.full(len(points), np.inf)
     for k, t in zip(K, c2w, strict=True):
-        cam = (points - t[:3, 3]) @ t[:3, :3]
-        z = cam[:, 2]
-        uv = cam[:, :2] / np.maximum(z[:, None], 1e-9) * np.diag(k)[:2] + k[:2, 2]
-        inside = (uv >= 0).all(1) & (uv[:, 0] < size[0]) & (uv[:, 1] < size[1]) & (z > 0.05) & (z <= far)
-        best = np.where(inside, np.minimum(best, np.linalg.norm(points - t[:3, 3], axis=1)), best)
+        proj = project_points(points, k, t, size[0], size[1], stride=1)
+        inside = proj.inside & (proj.z > 0.05) & (proj.z <= far)
+        best = np.where(inside, np.minimum(best, proj.distance), best)
     return best
+
+
+def _medians_by(key: np.ndarray, values: np.ndarray, name: str, min_count: int = 20) -> dict:
+    """The median of ``values`` per bin ``[lo, hi)`` of :data:`DISTANCE_EDGES` of ``key`` (``(N,)``
+    each), under ``name``, for the bins holding at least ``min_count``."""
+    out = {}
+    for lo, hi in itertools.pairwise(DISTANCE_EDGES):
+        m = (key >= lo) & (key < hi)
+        if m.sum() >= min_count:
+            out[f"{lo:g}-{hi:g}"] = {"points": int(m.sum()), name: round(float(np.median(values[m])), 4)}
+    return out
 
 
 def robust_plane(points: np.ndarray, scale: float = 0.01, rounds: int = 8) -> np.ndarray:
@@ -78,12 +89,6 @@ def floor_report(floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray)
     gt = gt if gt[:3] @ n >= 0 else -gt
     height = pts @ n - d  # the GT floor over the found floor
     own = np.abs(pts @ gt[:3] - gt[3])  # the GT floor off its own plane
-    profile = {}
-    for lo, hi in itertools.pairwise(DISTANCE_EDGES):
-        m = (dist >= lo) & (dist < hi)
-        if m.sum() >= 20:
-            median = round(float(np.median(height[m])), 4)
-            profile[f"{lo:g}-{hi:g}"] = {"points": int(m.sum()), "median_m": median}
     return {
         "gt_points": len(pts),
         "angle_deg": round(float(np.degrees(np.arccos(np.clip(gt[:3] @ n, -1.0, 1.0)))), 3),
@@ -92,7 +97,7 @@ def floor_report(floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray)
         "within_5cm": round(float((np.abs(height) < 0.05).mean()), 4),
         "gt_plane_median_abs_m": round(float(np.median(own)), 4),
         "gt_plane_within_5cm": round(float((own < 0.05).mean()), 4),
-        "height_by_camera_distance_m": profile,
+        "height_by_camera_distance_m": _medians_by(dist, height, "median_m"),
     }
 
 
@@ -101,10 +106,4 @@ def ratio_by_depth(prior: np.ndarray, truth: np.ndarray, min_count: int = 20) ->
     out), its median per bin of :data:`DISTANCE_EDGES` of the prior depth: 1.0 where the two agree, and
     rising with depth where the sensor's depth bias grows with range (or the prior's plane tilts away)."""
     ok = truth > 0
-    prior, ratio = prior[ok], truth[ok] / prior[ok]
-    out = {}
-    for lo, hi in itertools.pairwise(DISTANCE_EDGES):
-        m = (prior >= lo) & (prior < hi)
-        if m.sum() >= min_count:
-            out[f"{lo:g}-{hi:g}"] = {"points": int(m.sum()), "median": round(float(np.median(ratio[m])), 4)}
-    return out
+    return _medians_by(prior[ok], truth[ok] / prior[ok], "median", min_count)

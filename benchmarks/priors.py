@@ -250,16 +250,12 @@ def _stereo_density(bundle, counts: list[int], config) -> float | None:
 def captured(only: str | None, views: int, windows: bool = False) -> None:
     from benchmarks.reconstruct import WINDOW_VIEWS, WINDOWS
 
-    rows = []
+    if windows:  # (kind, seed, views, window, folder name)
+        jobs = [("cabinet", 0, WINDOW_VIEWS, (a, b), f"cabinet-{a}-{b}") for a, b in WINDOWS]
+    else:
+        jobs = [(k, s, views, None, f"{k}-{s}") for k, s in CAPTURED if not only or only in (k, f"{k}-{s}")]
     with tempfile.TemporaryDirectory() as tmp:
-        if windows:
-            for first, stop in WINDOWS:
-                folder = Path(tmp) / f"cabinet-{first}-{stop}"
-                rows.append(captured_row("cabinet", 0, WINDOW_VIEWS, folder, (first, stop)))
-        for kind, seed in [] if windows else CAPTURED:
-            if only and only not in (kind, f"{kind}-{seed}"):
-                continue
-            rows.append(captured_row(kind, seed, views, Path(tmp) / f"{kind}-{seed}"))
+        rows = [captured_row(k, s, n, Path(tmp) / name, window) for k, s, n, window, name in jobs]
     print(
         json.dumps(
             {

@@ -92,14 +92,6 @@ def floor_index(
     return best
 
 
-def floor_plane(
-    planes: np.ndarray, c2w: np.ndarray, config: WallConfig, points: np.ndarray | None = None
-) -> np.ndarray | None:
-    """The floor (:func:`floor_index`) as ``(4,)`` ``(n, d)`` with ``n`` pointing up, or None."""
-    i = floor_index(planes, c2w, config, points)
-    return None if i is None else upward(planes[i], c2w)
-
-
 def upward(plane: np.ndarray, c2w: np.ndarray) -> np.ndarray:
     """``(4,)`` the plane row ``(n, d, ...)`` as ``(n, d)`` with ``n`` toward :func:`cameras_up`."""
     s = np.sign(float(plane[:3] @ cameras_up(c2w)))
@@ -208,9 +200,10 @@ def paint_walls(
     Args:
         labels: ``(h, w)`` colour regions of its grid cells (-1: none); on_floor: ``(h, w)`` its floor
         cells (:func:`floor_cells`); taken: ``(h, w)`` cells that hold plane priors already; K ``(3,
-        3)``, c2w ``(4, 4)``; floor ``(4,)`` from :func:`floor_plane`; directions ``(D, 3)`` the scene's
-        main directions, world frame; stride: the grid cell in pixels; image: ``(H, W, 3)`` its colours,
-        which place the floor line to the pixel (:func:`floor_line_rows`; None: the cells' edge).
+        3)``, c2w ``(4, 4)``; floor ``(4,)`` ``(n, d)``, n up (:func:`upward`); directions ``(D, 3)``
+        the scene's main directions, world frame; stride: the grid cell in pixels; image: ``(H, W, 3)``
+        its colours, which place the floor line to the pixel (:func:`floor_line_rows`; None: the cells'
+        edge).
     Returns:
         one depth per painted cell centre, region ``WALL_LABEL + region``.
     """

@@ -14,9 +14,10 @@ from sparis.priors.walls import (
     below_floor,
     cameras_up,
     drop_below_floor,
+    floor_index,
     floor_line_rows,
-    floor_plane,
     paint_walls,
+    upward,
 )
 
 K = np.array([[50.0, 0, 48], [0, 50.0, 32], [0, 0, 1]])
@@ -34,8 +35,10 @@ def test_the_floor_is_the_upward_plane_below_every_camera():
             [0, 0, 1.0, 2.5, 400],  # the ceiling: more inliers, but above the cameras
         ]
     )
-    np.testing.assert_allclose(floor_plane(planes, C2W[None], WallConfig()), [0, 0, 1, 0])
-    assert floor_plane(planes[[0]], C2W[None], WallConfig()) is None  # no upward plane
+    i = floor_index(planes, C2W[None], WallConfig())
+    assert i is not None
+    np.testing.assert_allclose(upward(planes[i], C2W[None]), [0, 0, 1, 0])
+    assert floor_index(planes[[0]], C2W[None], WallConfig()) is None  # no upward plane
 
 
 def _pitched(yaw_deg: float, pitch_deg: float) -> np.ndarray:
