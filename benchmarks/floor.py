@@ -14,6 +14,8 @@ import itertools
 
 import numpy as np
 
+from sparis.priors.floor_surface import FloorSurface
+
 #: GT faces within this angle of the found floor's normal and ...
 FLOOR_DEG = 15.0
 #: ... within this height of it are the GT floor
@@ -21,7 +23,7 @@ FLOOR_BAND_M = 0.15
 #: the GT floor's height over the found floor is reported by distance to the nearest camera seeing it,
 #: the true depth over the floor's plane priors' depth by their depth (metres)
 DISTANCE_EDGES = (0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 100.0)
-#: plane priors within this distance of the found floor are its cells
+#: plane priors within this distance of the found floor (its height field, where one was fitted) are its cells
 ON_FLOOR_M = 0.01
 
 
@@ -77,9 +79,12 @@ def gt_floor(mesh, floor: np.ndarray, samples: int = 200_000) -> np.ndarray:
     return points[flat & (np.abs(points @ n - d) < FLOOR_BAND_M)]
 
 
-def floor_report(floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray) -> dict:
+def floor_report(
+    floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray, surface: FloorSurface | None = None
+) -> dict:
     """The found ``floor`` ``(4,)`` against the GT floor points the views see (``gt_points (M, 3)``, each
-    ``distance (M,)`` from its nearest seeing camera, :func:`seen_by`)."""
+    ``distance (M,)`` from its nearest seeing camera, :func:`seen_by`), and so the floor's height field
+    (``surface``, :mod:`sparis.priors.floor_surface`) where the priors stage fitted one."""
     seen = np.isfinite(distance)
     pts, dist = gt_points[seen], distance[seen]
     if len(pts) < 3:
@@ -89,6 +94,15 @@ def floor_report(floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray)
     gt = gt if gt[:3] @ n >= 0 else -gt
     height = pts @ n - d  # the GT floor over the found floor
     own = np.abs(pts @ gt[:3] - gt[3])  # the GT floor off its own plane
+    extra = {}
+    if surface is not None:
+        over = surface.residual(pts)  # the GT floor over the found surface
+        extra = {
+            "surface_median_abs_m": round(float(np.median(np.abs(over))), 4),
+            "surface_within_2cm": round(float((np.abs(over) < 0.02).mean()), 4),
+            "surface_within_5cm": round(float((np.abs(over) < 0.05).mean()), 4),
+            "surface_height_by_camera_distance_m": _medians_by(dist, over, "median_m"),
+        }
     return {
         "gt_points": len(pts),
         "angle_deg": round(float(np.degrees(np.arccos(np.clip(gt[:3] @ n, -1.0, 1.0)))), 3),
@@ -98,6 +112,7 @@ def floor_report(floor: np.ndarray, gt_points: np.ndarray, distance: np.ndarray)
         "gt_plane_median_abs_m": round(float(np.median(own)), 4),
         "gt_plane_within_5cm": round(float((own < 0.05).mean()), 4),
         "height_by_camera_distance_m": _medians_by(dist, height, "median_m"),
+        **extra,
     }
 
 

@@ -180,11 +180,14 @@ def _floor(bundle, gt_mesh, far: float, planes: dict, truth: dict[int, np.ndarra
     from benchmarks.floor import ON_FLOOR_M, floor_report, gt_floor, ratio_by_depth, seen_by
     from sparis.metrics.depth import depth_at
     from sparis.priors.build import pixel_points_world
+    from sparis.priors.floor_surface import FloorSurface
 
-    found = prior_info(bundle)["summary"].get("scene_planes", {}).get("floor")
+    scene_planes = prior_info(bundle)["summary"].get("scene_planes", {})
+    found, fitted = scene_planes.get("floor"), scene_planes.get("floor_surface")
     if found is None:
         return None
     floor = np.asarray(found, float)
+    surface = FloorSurface.from_json(fitted) if fitted else None
     points = gt_floor(gt_mesh, floor)
     views = bundle.sampling().selected
     distance = seen_by(points, bundle.K[views], bundle.c2w[views], bundle.image_size, far)
@@ -192,11 +195,12 @@ def _floor(bundle, gt_mesh, far: float, planes: dict, truth: dict[int, np.ndarra
     for v, pl in planes.items():
         if v in truth and len(pl.depth):
             world = pixel_points_world(v, pl.pixel, pl.depth, bundle.K, bundle.c2w)
-            on = np.abs(world @ floor[:3] - floor[3]) < ON_FLOOR_M
+            over = surface.residual(world) if surface else world @ floor[:3] - floor[3]
+            on = np.abs(over) < ON_FLOOR_M
             prior.append(pl.depth[on].astype(float))
             true.append(depth_at(pl.pixel[on], truth[v]))
     ratio = ratio_by_depth(np.concatenate(prior), np.concatenate(true))
-    report = floor_report(floor, points, distance)
+    report = floor_report(floor, points, distance, surface)
     return {"found": found, **report, "truth_over_floor_priors_by_depth_m": ratio}
 
 

@@ -135,6 +135,7 @@ def _down_camera(x: float, y: float, height: float) -> np.ndarray:
 
 def test_floor_measure_by_hand():
     from benchmarks.floor import floor_report, gt_floor, robust_plane, seen_by
+    from sparis.priors.floor_surface import fit_floor_surface
 
     # the GT floor z = 0, a 4 x 4 m square; a found floor tilted 1 degree about the x axis
     corners = np.array([[-2.0, -2, 0], [2, -2, 0], [2, 2, 0], [-2, 2, 0]])
@@ -158,6 +159,13 @@ def test_floor_measure_by_hand():
     assert report["within_5cm"] == 1.0 and report["gt_plane_median_abs_m"] < 1e-4
     # the profile: every point 3.0-3.5 m from the camera (sqrt(9 + 8) = 4.12 m at the corners)
     assert set(report["height_by_camera_distance_m"]) == {"3-3.5", "3.5-4", "4-100"}
+    assert "surface_within_5cm" not in report
+    # a height field over the tilted floor, fitted to the GT floor, takes the tilt out
+    surface = fit_floor_surface(points, found, band_m=0.12, scale_m=0.02, above_m=0.01)
+    assert surface is not None
+    with_surface = floor_report(found, points, dist, surface)
+    assert with_surface["surface_median_abs_m"] < 1e-3 and with_surface["surface_within_2cm"] == 1.0
+    assert with_surface["within_2cm"] == report["within_2cm"]  # the plane's own figures stay
     # robust_plane ignores a few points 30 cm up (a box on the floor)
     clutter = np.concatenate([points, points[:100] + np.array([0, 0, 0.3])])
     plane = robust_plane(clutter)

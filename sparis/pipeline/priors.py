@@ -30,6 +30,7 @@ from sparis.priors.build import (
 )
 from sparis.priors.codec import KINDS, PriorSet, read_matches, read_priors, write_matches, write_priors
 from sparis.priors.export import write_points_ply
+from sparis.priors.floor_surface import FloorSurface
 from sparis.priors.geonormals import scene_directions, scene_geometry_normals
 from sparis.priors.matching import make_matcher
 from sparis.priors.multiview import multiview_priors, triangulate_tracks
@@ -108,7 +109,7 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         estimated = {v: estimator.estimate(bundle.image(v)).astype(np.float16) for v in views}
     normal_source = "onnx" if estimated else ("input" if bundle.has_extra("normals") else "none")
     planes: dict[int, PlanePriors] = {}
-    scene_planes: dict[str, Any] = {"planes": [], "floor": None}
+    scene_planes: dict[str, Any] = {"planes": [], "floor": None, "floor_surface": None}
     stride = config.stereo.plane_stride if config.stereo is not None else 0
     fitted = with_stereo(priors, stereo, stride) if stride else priors
     if config.planes and normal_source == "none" and config.geometry_normals:
@@ -122,10 +123,10 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
         planes = view_plane_priors(fitted, maps, images, K, c2w, plane_config, by_colour) if maps else {}
         if geo.scene_planes is not None:
             shape = next(iter(images.values())).shape[:2]
-            planes, found, floor = add_scene_planes(
+            planes, found, floor, surface = add_scene_planes(
                 planes, fitted, K, c2w, directions, shape, plane_config, geo.scene_planes, images
             )
-            scene_planes = _scene_plane_summary(found, floor)
+            scene_planes = _scene_plane_summary(found, floor, surface)
     elif config.planes:
         planes = bundle_plane_priors(bundle, fitted, views, estimated, config.planes)
     if fitted is not priors:
@@ -146,11 +147,17 @@ def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = 
     return summary
 
 
-def _scene_plane_summary(found: np.ndarray, floor: np.ndarray | None) -> dict[str, Any]:
-    """The scene planes ``(P, 5)`` rows ``(n, d, inliers)`` and the floor ``(4,)`` ``(n, d)`` (n up,
-    world frame, metres) as JSON: what a benchmark holds against a GT floor."""
+def _scene_plane_summary(
+    found: np.ndarray, floor: np.ndarray | None, surface: FloorSurface | None
+) -> dict[str, Any]:
+    """The scene planes ``(P, 5)`` rows ``(n, d, inliers)``, the floor ``(4,)`` ``(n, d)`` (n up,
+    world frame, metres) and its height field as JSON: what a benchmark holds against a GT floor."""
     rows = [[*np.round(r[:4], 6).tolist(), int(r[4])] for r in found]
-    return {"planes": rows, "floor": None if floor is None else np.round(floor, 6).tolist()}
+    return {
+        "planes": rows,
+        "floor": None if floor is None else np.round(floor, 6).tolist(),
+        "floor_surface": None if surface is None else surface.to_json(),
+    }
 
 
 def with_stereo(priors: list[ViewPriors], stereo: dict[int, StereoPriors], stride: int) -> list[ViewPriors]:

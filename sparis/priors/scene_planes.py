@@ -13,12 +13,13 @@ for the planes, each view's camera frame (OpenCV axes) for its cells, metres.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from sparis.priors.floor_surface import FloorSurface, fit_floor_surface
 from sparis.priors.planes import (
     PlaneConfig,
     PlanePriors,
@@ -33,6 +34,7 @@ from sparis.priors.planes import (
     textured_cells,
 )
 from sparis.priors.walls import (
+    WALL_LABEL,
     WallConfig,
     below_share,
     cameras_up,
@@ -94,6 +96,11 @@ class ScenePlaneConfig:
     #: plain colour regions raised as walls from their floor line (sparis.priors.walls; None: off;
     #: needs region_colour)
     walls: WallConfig | None = field(default_factory=WallConfig)
+    #: the floor's plane priors take the depth of a quadratic height field fitted to the priors within
+    #: this distance of the floor's plane (sparis.priors.floor_surface; None: the plane's depth)
+    floor_surface_band_m: float | None = 0.12
+    floor_surface_scale_m: float = 0.02  #: ... reweighted by Cauchy's weight at this residual under it
+    floor_surface_above_m: float = 0.01  #: ... and this over it (what stands on the floor is over it)
 
 
 def local_normals(points: np.ndarray, pixel: np.ndarray, k: int) -> np.ndarray:
@@ -617,7 +624,7 @@ def add_scene_planes(
     plane_config: PlaneConfig,
     config: ScenePlaneConfig,
     images: dict[int, np.ndarray] | None = None,
-) -> tuple[dict[int, PlanePriors], np.ndarray, np.ndarray | None]:
+) -> tuple[dict[int, PlanePriors], np.ndarray, np.ndarray | None, FloorSurface | None]:
     """Every view's plane priors with the scene planes painted into the cells they leave, after the
     free-space check of :func:`~sparis.priors.planes.drop_free_space_regions`.
 
@@ -634,12 +641,13 @@ def add_scene_planes(
             images: view -> ``(H, W, 3)`` colours for :func:`paint_regions` (None: cells near priors only).
     Returns:
         the merged plane priors, the scene planes ``(P, 5)`` (:func:`find_scene_planes`, with the floor
-        found by height appended when step 1 found none) and the floor ``(4,)`` ``(n, d)``, ``n`` up
-        (None: no floor).
+        found by height appended when step 1 found none), the floor ``(4,)`` ``(n, d)``, ``n`` up
+        (None: no floor), and the floor's height field whose depths its plane priors took
+        (``floor_surface_band_m``; None: off, no floor or too few priors near it).
     """
     with_priors = [p for p in priors if len(p.depth)]
     if not with_priors or not len(directions):
-        return planes, np.zeros((0, 5)), None
+        return planes, np.zeros((0, 5)), None, None
     world, normals = [], []
     for p in with_priors:
         cam = _camera_rays(K[p.view], p.pixel) * p.depth[:, None]
@@ -742,4 +750,35 @@ def add_scene_planes(
     for d in (kept, clean(added, seen)):
         for v, pl in d.items():
             out[v] = merge_planes(out.get(v), pl)
-    return out, found, up_floor
+    surface = None
+    if up_floor is not None and floor_at is not None and config.floor_surface_band_m is not None:
+        band, below, above = (
+            config.floor_surface_band_m,
+            config.floor_surface_scale_m,
+            config.floor_surface_above_m,
+        )
+        surface = fit_floor_surface(world_all, up_floor, band, below, above)
+        if surface is not None:
+            out = {v: on_surface(pl, K[v], c2w[v], surface, floor_at, h * w) for v, pl in out.items()}
+    return out, found, up_floor, surface
+
+
+def on_surface(
+    pl: PlanePriors, K: np.ndarray, c2w: np.ndarray, surface: FloorSurface, floor: int, cells: int
+) -> PlanePriors:
+    """One view's plane priors with those painted from scene plane ``floor`` moved to where their rays
+    meet the floor's ``surface`` (:mod:`sparis.priors.floor_surface`); ``cells``: the view's grid cells,
+    which the region labels encode (:func:`within_extents`)."""
+    label = pl.region - SCENE_LABEL
+    scene = (label >= 0) & (pl.region < WALL_LABEL)
+    plane = np.where(label < cells, label, label // cells - 1)
+    mine = scene & (plane == floor)
+    if not mine.any():
+        return pl
+    dirs = _camera_rays(K, pl.pixel[mine]) @ c2w[:3, :3].T  # camera z 1: t is the z-depth
+    z = surface.depth(c2w[:3, 3], dirs)
+    depth = pl.depth.copy()
+    ok = np.isfinite(z)
+    idx = np.flatnonzero(mine)
+    depth[idx[ok]] = z[ok]
+    return replace(pl, depth=depth.astype(np.float32))

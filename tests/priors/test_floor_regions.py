@@ -198,10 +198,10 @@ def _floor_pass(cfg):
     priors = [_view(1, pixels, depth)]
     c2w = np.stack([np.eye(4), np.eye(4)])
     args = (priors, np.stack([K, K]), c2w, np.array([[0, 1.0, 0], [0, 0, 1.0]]), (H, W), PlaneConfig())
-    without, _, _ = add_scene_planes(
+    without, _, _, _ = add_scene_planes(
         {}, *args, ScenePlaneConfig(**{**cfg.__dict__, "floor_core_cells": None}), {1: image}
     )
-    with_floor, found, _ = add_scene_planes({}, *args, cfg, {1: image})
+    with_floor, found, _, _ = add_scene_planes({}, *args, cfg, {1: image})
 
     def floor_cells(planes):
         pl = planes.get(1)

@@ -111,19 +111,21 @@ def _view(v, pixels, z):
 def test_a_floor_seen_by_one_views_priors_is_painted_in_another():
     # view 0 has floor priors; view 1 (0.5 m to the right) has priors only on a wall at z = 6, so its
     # floor cells rest on view 0's priors seen from view 1
-    _, pixels, z = _floor(_grid(4, 92, 40, 64, 3))
+    points, pixels, z = _floor(_grid(4, 92, 40, 64, 3))
     c2w = np.stack([np.eye(4), np.eye(4)])
     c2w[1, 0, 3] = 0.5
     wall_px = _grid(4, 92, 4, 28, 3)
     wall = _view(1, wall_px, np.full(len(wall_px), 6.0))
     cfg = ScenePlaneConfig(min_points=10, min_share=0.0, max_reach_cells=2.0)
-    planes, found, floor = add_scene_planes(
+    planes, found, floor, surface = add_scene_planes(
         {}, [_view(0, pixels, z), wall], np.stack([K, K]), c2w, np.array([[0, 1.0, 0], [0, 0, 1.0]]),
         (H, W), PlaneConfig(), cfg,
     )  # fmt: skip
     assert {tuple(np.round(f[:4], 6)) for f in found} == {(0, 1, 0, 1), (0, 0, 1, 6)}
     # the floor y = 1 with its normal up (OpenCV axes: up is -y), as the priors summary records it
     np.testing.assert_allclose(floor, [0, -1, 0, -1], atol=1e-6)
+    # the floor's height field over a flat floor is the plane itself
+    assert surface is not None and np.abs(surface.height(points)).max() < 1e-6  # float32 depths
     floor_label = SCENE_LABEL + int(np.flatnonzero(np.isclose(found[:, 3], 1.0))[0])
     mine = planes[1].region == floor_label
     assert mine.sum() >= 20
