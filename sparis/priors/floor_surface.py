@@ -15,6 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+#: the surface's array fields, as its JSON form lists them
+_ARRAYS = ("n", "axes", "centre", "lo", "hi", "coeffs")
+
 
 @dataclass(frozen=True)
 class FloorSurface:
@@ -33,13 +36,13 @@ class FloorSurface:
 
     def to_json(self) -> dict:
         """The surface as plain lists (the priors summary records it)."""
-        arrays = {k: getattr(self, k).tolist() for k in ("n", "axes", "centre", "lo", "hi", "coeffs")}
+        arrays = {k: getattr(self, k).tolist() for k in _ARRAYS}
         return {"d": self.d, "scale": self.scale, **arrays}
 
     @classmethod
     def from_json(cls, data: dict) -> FloorSurface:
         """The surface :meth:`to_json` wrote."""
-        arrays = {k: np.asarray(data[k], float) for k in ("n", "axes", "centre", "lo", "hi", "coeffs")}
+        arrays = {k: np.asarray(data[k], float) for k in _ARRAYS}
         return cls(d=float(data["d"]), scale=float(data["scale"]), **arrays)
 
     def _design(self, points: np.ndarray) -> np.ndarray:

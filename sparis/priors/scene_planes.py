@@ -291,11 +291,19 @@ def within_extents(
     """``(Q,)`` which of a view's painted scene-plane priors lie inside their plane's extent
     (:func:`plane_extents`); ``cells``: the view's grid cells, which the region labels encode."""
     world = (_camera_rays(K, pl.pixel) * pl.depth[:, None]) @ c2w[:3, :3].T + c2w[:3, 3]
-    label = pl.region - SCENE_LABEL
-    plane = np.where(label < cells, label, label // cells - 1)  # paint_scene_planes / paint_regions
+    plane = scene_plane_of(pl.region, cells)
     coords = world @ directions.T
     box = extents[plane]  # (Q, 2, D)
     return ((coords >= box[:, 0]) & (coords <= box[:, 1])).all(1)
+
+
+def scene_plane_of(region: np.ndarray, cells: int) -> np.ndarray:
+    """``(Q,)`` the scene plane each plane prior's ``region`` label ``(Q,)`` names, as
+    :func:`paint_scene_planes` and :func:`paint_regions` encode it (``cells``: the view's grid cells);
+    -1 for a view's own regions and walls."""
+    label = region - SCENE_LABEL
+    plane = np.where(label < cells, label, label // cells - 1)
+    return np.where((label >= 0) & (region < WALL_LABEL), plane, -1)
 
 
 def _cells(pl: PlanePriors, h: int, w: int, stride: int) -> np.ndarray:
@@ -751,13 +759,11 @@ def add_scene_planes(
         for v, pl in d.items():
             out[v] = merge_planes(out.get(v), pl)
     surface = None
-    if up_floor is not None and floor_at is not None and config.floor_surface_band_m is not None:
-        band, below, above = (
-            config.floor_surface_band_m,
-            config.floor_surface_scale_m,
+    if floor_at is not None and up_floor is not None and config.floor_surface_band_m is not None:
+        surface = fit_floor_surface(
+            world_all, up_floor, config.floor_surface_band_m, config.floor_surface_scale_m,
             config.floor_surface_above_m,
-        )
-        surface = fit_floor_surface(world_all, up_floor, band, below, above)
+        )  # fmt: skip
         if surface is not None:
             out = {v: on_surface(pl, K[v], c2w[v], surface, floor_at, h * w) for v, pl in out.items()}
     return out, found, up_floor, surface
@@ -768,11 +774,8 @@ def on_surface(
 ) -> PlanePriors:
     """One view's plane priors with those painted from scene plane ``floor`` moved to where their rays
     meet the floor's ``surface`` (:mod:`sparis.priors.floor_surface`); ``cells``: the view's grid cells,
-    which the region labels encode (:func:`within_extents`)."""
-    label = pl.region - SCENE_LABEL
-    scene = (label >= 0) & (pl.region < WALL_LABEL)
-    plane = np.where(label < cells, label, label // cells - 1)
-    mine = scene & (plane == floor)
+    which the region labels encode (:func:`scene_plane_of`)."""
+    mine = scene_plane_of(pl.region, cells) == floor
     if not mine.any():
         return pl
     dirs = _camera_rays(K, pl.pixel[mine]) @ c2w[:3, :3].T  # camera z 1: t is the z-depth

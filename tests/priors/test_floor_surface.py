@@ -8,7 +8,13 @@ import pytest
 
 from sparis.priors.floor_surface import FloorSurface, fit_floor_surface, plane_axes
 from sparis.priors.planes import PlaneConfig, PlanePriors
-from sparis.priors.scene_planes import SCENE_LABEL, ScenePlaneConfig, add_scene_planes, on_surface
+from sparis.priors.scene_planes import (
+    SCENE_LABEL,
+    ScenePlaneConfig,
+    add_scene_planes,
+    on_surface,
+    scene_plane_of,
+)
 from sparis.priors.walls import WALL_LABEL
 from tests.priors.test_scene_planes import H, K, W, _grid, _view
 
@@ -124,3 +130,10 @@ def test_the_surface_survives_json():
     again = FloorSurface.from_json(json.loads(json.dumps(surface.to_json())))
     points = _bowl(n=50, seed=3) * 3  # inside and beyond the clamp
     np.testing.assert_array_equal(again.height(points), surface.height(points))
+
+
+def test_scene_plane_of_decodes_both_label_forms():
+    cells = 48  # a 6 x 8 grid
+    region = np.array([5, SCENE_LABEL + 2, SCENE_LABEL + 3 * cells + 5, WALL_LABEL + 2], np.int64)
+    # a view's own region, plane 2 near its priors, plane 2 by colour region 5, a wall
+    assert scene_plane_of(region, cells).tolist() == [-1, 2, 2, -1]
