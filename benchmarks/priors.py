@@ -15,10 +15,13 @@
   kind meets the accuracy targets and each view has 500 of them together); and the floor the priors
   stage found against the GT mesh's floor (``floor``, benchmarks.floor: its angle, the GT floor's
   height over it, by distance from the cameras). ``--captured --windows``: the cabinet's two halves of
-  19 views (benchmarks.reconstruct ``--windows``) instead.
+  19 views (benchmarks.reconstruct ``--windows``) instead. ``--slam-poses SEED``: the cabinet's rows only,
+  its input poses moved as a SLAM system's are (the realistic toys' 1 cm and 0.5 degree RMS, drawn with
+  SEED; benchmarks.scenes ``cabinet_scene``), the motion capture's kept for the pose errors.
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
-or ``python -m benchmarks.priors --captured [--only cabinet | --windows]``. Prints one JSON document.
+or ``python -m benchmarks.priors --captured [--only cabinet | --windows] [--slam-poses SEED]``. Prints one
+JSON document.
 """
 
 from __future__ import annotations
@@ -70,10 +73,16 @@ def surface_accuracy(points: np.ndarray, mesh, samples: int = SURFACE_SAMPLES) -
 
 
 def captured_row(
-    kind: str, seed: int, views: int, folder: Path, window: tuple[int, int] | None = None
+    kind: str,
+    seed: int,
+    views: int,
+    folder: Path,
+    window: tuple[int, int] | None = None,
+    slam_seed: int | None = None,
 ) -> dict:
     """One captured scene through the job's stages up to the priors; their accuracy per view (the
-    cabinet: only frames ``window`` (first, stop) when given)."""
+    cabinet: only frames ``window`` (first, stop) when given, its poses moved as SLAM's with
+    ``slam_seed``)."""
     import trimesh
 
     from benchmarks.scenes import cabinet_scene, pose_errors, toy_scene, true_depth
@@ -86,7 +95,7 @@ def captured_row(
     from sparis.priors.codec import read_priors
 
     if kind == "cabinet":
-        scene = cabinet_scene(folder / "data", views=views, window=window)
+        scene = cabinet_scene(folder / "data", views=views, window=window, slam_seed=slam_seed)
     else:
         scene = toy_scene(folder / "data", seed, views, realistic=True)
     sampling, priors, recon = configs(parse_options({"views": scene.views} if scene.views else {}))
@@ -251,15 +260,17 @@ def _stereo_density(bundle, counts: list[int], config) -> float | None:
     return round(sum(counts) / (len(counts) * (width // scale) * (height // scale)), 4)
 
 
-def captured(only: str | None, views: int, windows: bool = False) -> None:
+def captured(only: str | None, views: int, windows: bool = False, slam_seed: int | None = None) -> None:
     from benchmarks.reconstruct import WINDOW_VIEWS, WINDOWS
 
     if windows:  # (kind, seed, views, window, folder name)
         jobs = [("cabinet", 0, WINDOW_VIEWS, (a, b), f"cabinet-{a}-{b}") for a, b in WINDOWS]
     else:
         jobs = [(k, s, views, None, f"{k}-{s}") for k, s in CAPTURED if not only or only in (k, f"{k}-{s}")]
+    if slam_seed is not None:  # the cabinet's poses moved as SLAM's: the toys' are already
+        jobs = [j for j in jobs if j[0] == "cabinet"]
     with tempfile.TemporaryDirectory() as tmp:
-        rows = [captured_row(k, s, n, Path(tmp) / name, window) for k, s, n, window, name in jobs]
+        rows = [captured_row(k, s, n, Path(tmp) / name, window, slam_seed) for k, s, n, window, name in jobs]
     print(
         json.dumps(
             {
@@ -267,6 +278,7 @@ def captured(only: str | None, views: int, windows: bool = False) -> None:
                 "config": {
                     "views": WINDOW_VIEWS if windows else views,
                     "windows": WINDOWS if windows else None,
+                    "slam_poses": slam_seed,
                     "options": "defaults (xfeat, angular filter)",
                 },
                 "targets": CAPTURED_TARGETS,
@@ -286,6 +298,13 @@ def main() -> None:
     parser.add_argument(
         "--windows", action="store_true", help="with --captured: the cabinet's two halves (19 views each)"
     )
+    parser.add_argument(
+        "--slam-poses",
+        type=int,
+        default=None,
+        metavar="SEED",
+        help="with --captured: the cabinet only, its poses moved as SLAM's (1 cm, 0.5 deg RMS, this seed)",
+    )
     parser.add_argument("--seeds", type=int, nargs="+", default=[7, 8, 9])
     parser.add_argument("--views", type=int, default=20)
     parser.add_argument("--runs", type=int, default=3)
@@ -294,7 +313,7 @@ def main() -> None:
     parser.add_argument("--max-keypoints", type=int, default=4096)
     args = parser.parse_args()
     if args.captured:
-        captured(args.only, args.views, args.windows)
+        captured(args.only, args.views, args.windows, args.slam_poses)
         return
     config = PriorConfig(
         matcher=MatcherConfig(

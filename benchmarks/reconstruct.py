@@ -14,6 +14,7 @@ JSON document.
     python -m benchmarks.reconstruct --ablation   # the paper's Table 3 rows on realistic seed 7
     python -m benchmarks.reconstruct --scaling    # cost against views (cabinet 10/20/40) and resolution
     python -m benchmarks.reconstruct --windows    # the cabinet's walk in two halves, 19 views each
+    python -m benchmarks.reconstruct --windows --slam-poses 0   # the same with SLAM-like poses (seed 0)
 
 Every row is evaluated the same way (``benchmarks/scenes.py``): NeuRIS culling by the selected views'
 true cameras within the scene's depth range. Each scene runs in a spawned process, so its peak memory
@@ -71,7 +72,8 @@ def _prepare(job: dict, folder: Path):
 
     if job["kind"] == "cabinet":
         window = tuple(job["window"]) if job.get("window") else None
-        return cabinet_scene(folder, views=job["views"], window=window)  # type: ignore[arg-type]
+        slam = job.get("slam_seed")
+        return cabinet_scene(folder, views=job["views"], window=window, slam_seed=slam)  # type: ignore[arg-type]
     return toy_scene(
         folder,
         job["seed"],
@@ -254,6 +256,12 @@ def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[
             **extra,
         }
 
+    if args.slam_poses is not None:
+        return [
+            {**j, "row": f"{j['row']}-slam{args.slam_poses}", "slam_seed": args.slam_poses}
+            for j in _jobs(argparse.Namespace(**{**vars(args), "slam_poses": None}), base, rows_wanted)
+            if j["kind"] == "cabinet"
+        ]
     if args.tiny:
         return [job("tiny", 0, 4)]
     if args.ablation:
@@ -300,6 +308,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=None, help="headline: only the scenes of this toy seed")
     p.add_argument(
         "--config", default=None, help='method config fields as JSON over every row: {"loss.depth": 0.02}'
+    )
+    p.add_argument(
+        "--slam-poses",
+        type=int,
+        default=None,
+        metavar="SEED",
+        help="cabinet rows only, their poses moved as a SLAM system's are (1 cm, 0.5 deg RMS, this seed)",
     )
     p.add_argument("--keep", default=None, help="save every row's meshes, views and output under this folder")
     p.add_argument(

@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 from dataclasses import dataclass
@@ -20,12 +21,15 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from sparis.data.toy.capture import EFFECT_FIELDS, CaptureEffects
 from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes, evaluation_points
 from sparis.metrics.mesh import split_metrics
 
 CABINET = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "tum-fr3-cabinet"
 #: The cabinet GT's fusion range: beyond 4 m it holds nothing trustworthy, so nothing beyond counts.
 CABINET_FAR = 4.0
+#: The pose errors of ``--slam-poses`` on the cabinet: the realistic toy rooms' (1 cm, 0.5 degree RMS).
+SLAM_POSES = CaptureEffects.realistic().without(*(n for n in EFFECT_FIELDS if n != "pose-noise"))
 KEYS = ("fscore", "precision", "recall", "accuracy", "completeness", "chamfer_l1")
 #: The parts of a toy room (z up, the room the GT mesh's box) a row's metrics are split into.
 ROOM_PARTS = ("floor", "ceiling", "walls", "objects")
@@ -96,7 +100,6 @@ def toy_scene(
     """Write a toy room (``tiny``: the test scene) into ``folder`` and describe it (``realistic``: as a
     phone captures it)."""
     from sparis.data.evaluation import read_eval
-    from sparis.data.toy.capture import CaptureEffects
     from sparis.data.toy.export import write_toy_dataset
     from sparis.data.toy.scene import make_room, make_tiny
     from sparis.metrics.evaluate import sensor_range
@@ -130,10 +133,14 @@ def toy_scene(
     )
 
 
-def cabinet_scene(folder: Path, views: int = 20, window: tuple[int, int] | None = None) -> Scene:
+def cabinet_scene(
+    folder: Path, views: int = 20, window: tuple[int, int] | None = None, slam_seed: int | None = None
+) -> Scene:
     """The cabinet as RGB only (a copy of its transforms.json without depth, the images copied); with
     ``window`` (first, stop) only those frames of the arc, in capture order: a part of the walk, as a
-    user's shorter capture would be."""
+    user's shorter capture would be. With ``slam_seed`` the method's poses are the motion-capture ones
+    moved as a SLAM system's are (:data:`SLAM_POSES`, drawn with that seed); the scene's true poses, which
+    the evaluation uses, stay the motion capture's."""
     from sparis.data.importers import load_dataset
 
     doc = json.loads((CABINET / "transforms.json").read_text())
@@ -147,14 +154,26 @@ def cabinet_scene(folder: Path, views: int = 20, window: tuple[int, int] | None 
     shutil.copytree(CABINET / "images", folder / "images", dirs_exist_ok=True)
     shutil.copyfile(CABINET / "gt_mesh.ply", folder / "gt_mesh.ply")
     ds = load_dataset(folder)
+    c2w = np.stack([f.c2w for f in ds.frames])  # the motion capture's, in the importer's axes
+    slam = ""
+    if slam_seed is not None:
+        from sparis.data.toy.capture import perturb_poses
+
+        # the noise turns each camera about its centre in the world frame: the same in any camera axes
+        given = np.array([f["transform_matrix"] for f in doc["frames"]], dtype=np.float64)
+        moved = perturb_poses(dataclasses.replace(SLAM_POSES, seed=slam_seed), given)
+        for frame, pose in zip(doc["frames"], moved, strict=True):
+            frame["transform_matrix"] = pose.tolist()
+        (folder / "transforms.json").write_text(json.dumps(doc))
+        slam = f", SLAM poses (seed {slam_seed})"
     part = f" frames {window[0]}-{window[1] - 1}" if window else ""
     return Scene(
-        f"tum-fr3-cabinet{part}, {views} views",
+        f"tum-fr3-cabinet{part}, {views} views{slam}",
         folder,
         folder / "gt_mesh.ply",
         [f.name for f in ds.frames],
         np.stack([f.K for f in ds.frames]),
-        np.stack([f.c2w for f in ds.frames]),
+        c2w,
         ds.frames[0].width,
         ds.frames[0].height,
         CABINET_FAR,

@@ -125,6 +125,27 @@ def test_cabinet_window_keeps_its_frames_in_capture_order(tmp_path):
     np.testing.assert_array_equal(scene.c2w, everything.c2w[first:stop])
 
 
+def test_cabinet_slam_poses_move_the_inputs_and_keep_the_true_poses_for_evaluation(tmp_path):
+    from benchmarks.reconstruct import WINDOWS
+    from benchmarks.scenes import cabinet_scene
+    from sparis.data.importers import load_dataset
+
+    window = WINDOWS[0]
+    clean = cabinet_scene(tmp_path / "clean", views=19, window=window)
+    slam = cabinet_scene(tmp_path / "slam", views=19, window=window, slam_seed=3)
+    assert slam.name == "tum-fr3-cabinet frames 0-28, 19 views, SLAM poses (seed 3)"
+    np.testing.assert_allclose(slam.c2w, clean.c2w, atol=1e-12)  # the evaluation's poses: the true ones
+    given = np.stack([f.c2w for f in load_dataset(slam.dataset).frames])  # what the method reads
+    moved = np.linalg.norm(given[:, :3, 3] - clean.c2w[:, :3, 3], axis=1)
+    rel = np.einsum("vji,vjk->vik", given[:, :3, :3], clean.c2w[:, :3, :3])
+    turned = np.degrees(np.arccos(np.clip((np.trace(rel, axis1=1, axis2=2) - 1) / 2, -1, 1)))
+    # RMS 1 cm and 0.5 degree over 29 frames: each frame moved, the RMS near its target
+    assert moved.min() > 0 and 0.006 < np.sqrt(np.mean(moved**2)) < 0.014
+    assert turned.min() > 0 and 0.3 < np.sqrt(np.mean(turned**2)) < 0.7
+    again = cabinet_scene(tmp_path / "again", views=19, window=window, slam_seed=3)
+    np.testing.assert_array_equal(np.stack([f.c2w for f in load_dataset(again.dataset).frames]), given)
+
+
 def _down_camera(x: float, y: float, height: float) -> np.ndarray:
     """A camera at ``(x, y, height)`` looking straight down (OpenCV axes: z forward is world -z)."""
     c2w = np.eye(4)
