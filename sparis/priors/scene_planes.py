@@ -86,6 +86,10 @@ class ScenePlaneConfig:
     floor_core_cells: int | None = 2
     floor_min_priors: int = 6  #: ... when at least this many of them lie on the floor ...
     floor_min_share: float = 0.6  #: ... and this share of them
+    #: ... within this fraction of their depth of it: real priors scatter (the cabinet's in its one
+    #: large floor region: 5-7 cm either side at 1.5 m), and at 2 % that region's share was a coin
+    #: flip (62 % under the motion capture's poses, 31 % under SLAM's: no view took the floor)
+    floor_inlier_rel: float = 0.04
     #: ... only inside the extent of the floor's priors (extent_margin_m); False: anywhere, since the
     #: floor lies beneath everything (the TUM cabinet's priors hold its floor near the cabinet only)
     floor_inside_extent: bool = False
@@ -499,7 +503,8 @@ def paint_floor_regions(
     A region with no more than half its cells ``taken`` takes the floor when, of the prior points
     (``pixel`` ``(N, 2)``, z ``depth`` ``(N,)``, ``certainty`` ``(N,)``: those the view sees) in its
     cells at least ``floor_core_cells`` inside it (:func:`region_cores`), at least ``floor_min_priors``
-    lie within ``inlier_rel`` of their depth from the floor and they are ``floor_min_share`` of them.
+    lie within ``floor_inlier_rel`` of their depth from the floor and they are ``floor_min_share`` of
+    them.
     Its free cells whose rays meet the floor in front of the camera get that depth. The plane test is
     distance alone: the floor's few priors have their nearest neighbours on the objects standing on
     it, so their local normals (:func:`_on_planes`) are wrong. Region labels as :func:`paint_regions`.
@@ -511,7 +516,7 @@ def paint_floor_regions(
     n, d = planes[floor, :3], planes[floor, 3]
     rot, origin = c2w[:3, :3], c2w[:3, 3]
     world = (_camera_rays(K, pixel) * depth[:, None]) @ rot.T + origin
-    on = np.abs(world @ n - d) < config.inlier_rel * depth
+    on = np.abs(world @ n - d) < config.floor_inlier_rel * depth
     cu = np.clip((pixel[:, 0] // stride).astype(int), 0, w - 1)
     cv = np.clip((pixel[:, 1] // stride).astype(int), 0, h - 1)
     core = region_cores(labels, core_cells)[cv, cu]

@@ -123,6 +123,26 @@ def test_a_floor_region_takes_the_floor_from_the_priors_inside_it():
     )
 
 
+def test_floor_votes_allow_for_the_depth_error_of_real_priors():
+    labels, taken = _labels(), np.zeros((8, 12), bool)
+    px, z = _floor_points()  # 2.3-2.9 m deep, the camera 1 m over the floor
+    # real priors scatter about the floor: every other one 7 % nearer, the rest 7 % farther, so 7 cm
+    # under or over it: more than 2 % of their depth (4.6-5.8 cm), within 4 % (9-12 cm)
+    noisy = z * np.where(np.arange(len(z)) % 2, 1.07, 0.93)
+    ones = np.ones(len(z))
+    tight = ScenePlaneConfig(floor_core_cells=1, floor_inlier_rel=0.02)
+    before = paint_floor_regions(px, noisy, ones, K, np.eye(4), PLANES, 1, labels, 8, tight, taken)
+    assert not len(before.depth)
+    cfg = ScenePlaneConfig(floor_core_cells=1)
+    assert cfg.floor_inlier_rel == 0.04
+    out = paint_floor_regions(px, noisy, ones, K, np.eye(4), PLANES, 1, labels, 8, cfg, taken)
+    assert {(int(y // 8), int(x // 8)) for x, y in out.pixel} == _steep_floor_cells(cfg)
+    np.testing.assert_allclose(out.depth, _floor_z(out.pixel), rtol=1e-5)  # the floor's depth, not theirs
+    # a box 20 cm high is still no floor: its top lies 20 cm over it, 8-10 % of its 1.8-2.3 m depth
+    box = z * 0.8
+    assert not len(paint_floor_regions(px, box, ones, K, np.eye(4), PLANES, 1, labels, 8, cfg, taken).depth)
+
+
 def test_the_floor_index_names_the_floor_among_the_planes():
     c2w = np.eye(4)[None]  # y down: the floor y = 1 lies below the camera, the wall is not upward
     assert floor_index(PLANES, c2w, WallConfig()) == 1
