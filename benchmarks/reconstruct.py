@@ -256,12 +256,6 @@ def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[
             **extra,
         }
 
-    if args.slam_poses is not None:
-        return [
-            {**j, "row": f"{j['row']}-slam{args.slam_poses}", "slam_seed": args.slam_poses}
-            for j in _jobs(argparse.Namespace(**{**vars(args), "slam_poses": None}), base, rows_wanted)
-            if j["kind"] == "cabinet"
-        ]
     if args.tiny:
         return [job("tiny", 0, 4)]
     if args.ablation:
@@ -285,6 +279,11 @@ def _jobs(args: argparse.Namespace, base: dict, rows_wanted: list[str]) -> list[
     if args.seed is not None:
         scenes = [s for s in scenes if s[1] == args.seed]
     return [job(kind, seed, views) for kind, seed, views in scenes]
+
+
+def _with_slam_poses(jobs: list[dict], seed: int) -> list[dict]:
+    """The cabinet's jobs only, their poses moved as SLAM's with ``seed`` (``--slam-poses``)."""
+    return [{**j, "row": f"{j['row']}-slam{seed}", "slam_seed": seed} for j in jobs if j["kind"] == "cabinet"]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -351,7 +350,10 @@ def main(argv: list[str] | None = None) -> int:
             p.error("--config: train.seed is set by --train-seeds")
     start = time.perf_counter()
     rows = []
-    for job in _seeded(_jobs(args, base, rows_wanted), args.train_seeds):
+    jobs = _jobs(args, base, rows_wanted)
+    if args.slam_poses is not None:
+        jobs = _with_slam_poses(jobs, args.slam_poses)
+    for job in _seeded(jobs, args.train_seeds):
         rows.append(run_scene({**job, "keep": str(Path(args.keep).resolve()) if args.keep else None}))
         print(json.dumps(rows[-1]), file=sys.stderr, flush=True)  # progress, and what a crash would lose
     modes = ("tiny", "ablation", "scaling", "windows", "exact", "quick")
