@@ -4,17 +4,21 @@ them."""
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
 import torch
 
 from sparis.data.bundle import Bundle
-from sparis.geometry.pose_refine import refine_poses
+from sparis.geometry.camera import backproject
+from sparis.geometry.photo_align import photometric_align, smooth_depth, textured_patches
+from sparis.geometry.pose_refine import Tracks, refine_poses
 from sparis.metrics.depth import sample_accuracy
 from sparis.priors.build import (
     PriorConfig,
@@ -34,7 +38,7 @@ from sparis.priors.floor_surface import FloorSurface
 from sparis.priors.geonormals import scene_directions, scene_geometry_normals
 from sparis.priors.matching import make_matcher
 from sparis.priors.multiview import multiview_priors, triangulate_tracks
-from sparis.priors.mvs import StereoPriors, stereo_depths
+from sparis.priors.mvs import StereoPriors, full_pixels, stereo_depths
 from sparis.priors.normals import OnnxNormalEstimator
 from sparis.priors.planes import PlaneConfig, PlanePriors, view_plane_priors
 from sparis.priors.scene_planes import add_scene_planes
@@ -73,9 +77,49 @@ def run_poses(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
     refined, info = refine_poses(torch.as_tensor(K[views]), torch.as_tensor(c2w[views]), tracks, config.poses)
     out = c2w.copy()
     out[views] = refined.numpy()
+    if config.photometric is not None and config.stereo is not None:
+        out[views], info["photometric"] = _align_photometric(bundle, views, out, tracks, config)
     info = {"refined": True, **info, "seconds": round(time.perf_counter() - start, 3), "config": asdict(pc)}
     bundle.write_poses(out, info)
     return info
+
+
+def _align_photometric(
+    bundle: Bundle, views: list[int], c2w: np.ndarray, tracks: Tracks, config: PriorConfig
+) -> tuple[np.ndarray, dict[str, Any]]:
+    """The views' poses ``c2w`` (every bundle view's) aligned photometrically at their stereo depths
+    (``config.photometric``; sparis.geometry.photo_align), and its statistics."""
+    assert config.stereo is not None and config.photometric is not None
+    K = bundle.K
+    images = {v: bundle.image(v).astype(np.float32) / 255.0 for v in views}
+    world = backproject(
+        torch.as_tensor(K[views])[tracks.centre],
+        torch.as_tensor(c2w[views])[tracks.centre],
+        tracks.pixel.double()[:, None],
+        tracks.depth.double()[:, None],
+    )[:, 0].numpy()
+    centre = tracks.centre.numpy()
+    seen = {v: (world[centre == i], tracks.depth.numpy()[centre == i]) for i, v in enumerate(views)}
+    maps = stereo_depths(images, K, c2w, seen, config.stereo)
+    index = {v: i for i, v in enumerate(views)}
+    grey = [cv2.cvtColor(images[v], cv2.COLOR_RGB2GRAY) for v in views]
+    pixels, depths = [], []
+    pc = config.photometric
+    for v in views:
+        reach = (pc.window - 1) / 2 * max(1.0, *pc.blur) / maps[v].scale  # a patch's half-side there
+        ys, xs = np.nonzero(smooth_depth(maps[v].depth, math.ceil(reach), pc.max_depth_step))
+        pixels.append(full_pixels(np.stack([xs, ys], 1).astype(np.float64), maps[v].scale))
+        depths.append(maps[v].depth[ys, xs].astype(np.float64))
+    sources = [[index[s] for s in maps[v].sources] for v in views]
+    patches = textured_patches(grey, pixels, depths, sources, config.photometric)
+    aligned, info = photometric_align(
+        torch.as_tensor(np.stack(grey)),
+        torch.as_tensor(K[views]),
+        torch.as_tensor(c2w[views]),
+        patches,
+        config.photometric,
+    )
+    return aligned.numpy(), info
 
 
 def run_priors(bundle: Bundle, config: PriorConfig, normal_model: Path | None = None) -> dict[str, Any]:

@@ -13,6 +13,7 @@ import torch
 
 from sparis.geometry.camera import backproject, camera_rays, project
 from sparis.geometry.epipolar import fundamental_from_poses, symmetric_epipolar_distance
+from sparis.geometry.photo_align import PhotoAlignConfig
 from sparis.geometry.pose_refine import PoseRefineConfig
 from sparis.geometry.transforms import transform_points
 from sparis.geometry.triangulation import relative_depth_error, triangulate_midpoint
@@ -51,6 +52,9 @@ class PriorConfig:
     scene_bound: float = 2.0  #: reject points outside this half-size cube of the normalised frame
     #: refine the poses from the matches before triangulating (None: use the input poses as given)
     poses: PoseRefineConfig | None = field(default_factory=PoseRefineConfig)
+    #: after the bundle adjustment, align the views photometrically at their stereo depths
+    #: (sparis.geometry.photo_align; needs ``stereo``; None: not)
+    photometric: PhotoAlignConfig | None = None
     #: plane priors where normal maps exist (None: none built); used when the loss weights them
     planes: PlaneConfig | None = field(default_factory=PlaneConfig)
     #: where the input has no normal maps and no normal model is given, the plane priors' normal maps
