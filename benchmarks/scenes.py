@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from sparis.data.toy.capture import EFFECT_FIELDS, CaptureEffects
+from sparis.data.toy.capture import EFFECT_FIELDS, CaptureEffects, perturb_poses
 from sparis.metrics.evaluate import Cameras, EvalConfig, evaluate_meshes, evaluation_points
 from sparis.metrics.mesh import split_metrics
 
@@ -157,8 +157,6 @@ def cabinet_scene(
     c2w = np.stack([f.c2w for f in ds.frames])  # the motion capture's, in the importer's axes
     slam = ""
     if slam_seed is not None:
-        from sparis.data.toy.capture import perturb_poses
-
         # the noise turns each camera about its centre in the world frame: the same in any camera axes
         given = np.array([f["transform_matrix"] for f in doc["frames"]], dtype=np.float64)
         moved = perturb_poses(dataclasses.replace(SLAM_POSES, seed=slam_seed), given)
