@@ -267,7 +267,7 @@ def photometric_align(
     problem = None
     for sigma in config.blur:
         problem = _Problem(images, K, c2w, patches, config, sigma)
-        if problem is not None and steps == 0:
+        if steps == 0:
             _, e, ok = problem.residuals(x, s)
             before = float((1 - e[ok] / 2).median())
         lam = 1e-3
