@@ -10,6 +10,7 @@ import sys
 import pytest
 
 from sparis.cli import main
+from sparis.geometry.photo_align import PhotoAlignConfig
 from sparis.pipeline.configtree import (
     TABLE,
     ConfigError,
@@ -19,8 +20,10 @@ from sparis.pipeline.configtree import (
     read_file,
     table,
 )
-from sparis.pipeline.options import OptionError, parse_options
+from sparis.pipeline.options import JobOptions, OptionError, parse_options
+from sparis.pipeline.priors import run_poses
 from sparis.pipeline.run import configs
+from sparis.priors.build import PriorConfig
 
 
 def test_the_committed_table_is_the_dataclasses():
@@ -109,6 +112,36 @@ def test_bad_overrides_name_their_field(overrides, field, words):
     with pytest.raises(OptionError) as opt:
         parse_options({"config": overrides})
     assert opt.value.field == ("config" if field == "config" else f"config.{field}")
+
+
+@pytest.mark.parametrize(
+    "values",
+    [
+        {"config": {"priors.photometric.points": 400, "priors.stereo": None}},
+        {"config": {"priors.photometric.points": 400, "priors.poses": None}},
+        {"refine_poses": False, "config": {"priors.photometric.window": 5}},
+    ],
+)
+def test_a_part_beside_what_it_needs_switched_off_is_refused_not_skipped(values):
+    with pytest.raises(OptionError) as err:  # the API's early check (no dataclasses)
+        parse_options(dict(values))
+    assert err.value.code == "invalid_option" and err.value.field == "config.priors.photometric"
+    assert "needs priors." in err.value.message and "switches off" in err.value.message
+    with pytest.raises(OptionError) as resolved:  # the resolved config, for options built in Python
+        configs(JobOptions(**values))
+    assert resolved.value.field == "config.priors.photometric"
+    with pytest.raises(ValueError, match=r"needs priors\.poses and priors\.stereo"):  # a hand-built config
+        run_poses(None, PriorConfig(photometric=PhotoAlignConfig(), stereo=None))  # type: ignore[arg-type]
+
+
+def test_a_part_with_what_it_needs_on_passes():
+    options = parse_options({"config": {"priors.photometric.points": 300}})
+    priors = configs(options)[1]
+    assert priors.photometric is not None and priors.photometric.points == 300
+    assert priors.poses is not None and priors.stereo is not None
+    # the part switched off again by its own null needs nothing
+    off = parse_options({"config": {"priors.photometric": None, "priors.stereo": None}})
+    assert configs(off)[1].stereo is None
 
 
 def test_config_files_yaml_nested_or_json_dotted(tmp_path):

@@ -7,9 +7,11 @@ A plain room gives a keypoint matcher little to hold: on the TUM cabinet the bun
 pixels, at the depths dense stereo gave them, are projected into the view's stereo sources and compared
 there by normalised cross-correlation (NCC ignores a per-view gain and offset: auto-exposure does not
 matter), coarse to fine over blurred images (a wider basin first). The cost per patch is robust
-(``c^2 / (c^2 + s^2)`` of ``c = 1 - NCC``: occluded and view-dependent patches stop pulling), plus the
-poses stage's Gaussian prior on each correction; L-BFGS minimises it. Like the bundle adjustment's, the
-result is moved by the similarity that best fits the given poses (the gauge).
+(``log(1 + e / robust)`` of ``e = 2 (1 - NCC)``: occluded and view-dependent patches stop pulling), plus
+the poses stage's Gaussian prior on each correction and one on each point's log-depth.
+Levenberg-Marquardt steps minimise it, the depths eliminated (Schur complement) as in the bundle
+adjustment, whose gauge it takes too: the result is moved by the similarity that best fits the given
+poses.
 
 Corrections and conventions are ``pose_refine``'s (``R' = exp([w]x) R``, ``C' = C + t``; OpenCV axes,
 z-depth, metres). A patch is taken fronto-parallel at its point's depth: at 7 px that costs a fraction of
@@ -66,19 +68,22 @@ class Patches:
 
 
 def sample_grey(image: torch.Tensor, xy: torch.Tensor) -> torch.Tensor:
-    """Bilinear grey levels of ``image`` ``(H, W)`` at pixels ``xy`` ``(..., 2)`` (centres at integers);
-    0 outside."""
-    H, W = image.shape
+    """Bilinear values of ``image`` ``(H, W)`` or ``(C, H, W)`` at pixels ``xy`` ``(..., 2)`` (centres at
+    integers): ``(...)`` or ``(..., C)``; 0 outside."""
+    planes = image if image.dim() == 3 else image[None]
+    H, W = planes.shape[1:]
     grid = torch.stack([xy[..., 0] * (2.0 / (W - 1)) - 1.0, xy[..., 1] * (2.0 / (H - 1)) - 1.0], -1)
     flat = grid.reshape(1, 1, -1, 2).to(image.dtype)
-    out = F.grid_sample(image[None, None], flat, mode="bilinear", align_corners=True)
-    return out.reshape(xy.shape[:-1])
+    out = F.grid_sample(planes[None], flat, mode="bilinear", align_corners=True)[0, :, 0]  # (C, N)
+    if image.dim() == 2:
+        return out[0].reshape(xy.shape[:-1])
+    return out.T.reshape(*xy.shape[:-1], len(planes))
 
 
 def sample_views(images: torch.Tensor, view: torch.Tensor, xy: torch.Tensor) -> torch.Tensor:
-    """Grey levels ``(R, S)`` of ``images`` ``(V, H, W)``, observation ``r`` sampled in ``images[view[r]]``
-    at ``xy[r]`` ``(R, S, 2)``."""
-    out = torch.zeros(xy.shape[:-1], dtype=images.dtype)
+    """Values ``(R, S)`` of ``images`` ``(V, H, W)`` (``(R, S, C)`` of ``(V, C, H, W)``), observation
+    ``r`` sampled in ``images[view[r]]`` at ``xy[r]`` ``(R, S, 2)``."""
+    out = torch.zeros(xy.shape[:-1] + images.shape[1:-2], dtype=images.dtype)
     for v in torch.unique(view).tolist():
         rows = view == v
         out[rows] = sample_grey(images[v], xy[rows])
@@ -133,7 +138,7 @@ class _Problem:
         self.K, self.c2w, self.p, self.config = K, c2w, patches, config
         self.images = blurred(images, sigma)
         gy, gx = torch.gradient(self.images, dim=(1, 2))
-        self.grad = (gx, gy)
+        self.stack = torch.stack([self.images, gx, gy], 1)  # (V, 3, H, W): one sampling pass per view
         self.offsets = patch_offsets(config.window, max(1.0, sigma))
         pix = patches.pixel[:, None] + self.offsets
         self.ref, _ = _normalised(sample_views(self.images, patches.host, pix))  # (P, S)
@@ -175,8 +180,9 @@ class _Problem:
         almost rigidly; 13 forward-mode passes over one point per observation instead of the patch's)."""
         loc = self.local(x, s)
         uv, _ = self.uv(loc)
-        g = torch.stack([sample_views(gi, self.p.view, uv) for gi in self.grad], -1)  # (R, S, 2)
-        b, std = _normalised(sample_views(self.images, self.p.view, uv))
+        sampled = sample_views(self.stack, self.p.view, uv)  # (R, S, 3): grey, d/dx, d/dy
+        g = sampled[..., 1:]
+        b, std = _normalised(sampled[..., 0])
         basis = torch.eye(13, dtype=loc.dtype)
         centre = torch.zeros(1, 2, dtype=loc.dtype)
         cols = []

@@ -22,6 +22,7 @@ import math
 import sys
 import types
 import typing
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -99,6 +100,9 @@ MINIMA: dict[str, int] = {
         "mesh.chunk",
     )
 } | {"mesh.resolution": 8}
+#: parts that work only beside others: one switched on beside a part it needs switched off is an error,
+#: not a silent skip (the photometric alignment runs after the bundle adjustment, at stereo depths)
+NEEDS: dict[str, tuple[str, ...]] = {"priors.photometric": ("priors.poses", "priors.stereo")}
 #: a value given as text (a CLI flag, an env) for these types
 KINDS = ("integer", "number", "boolean", "string", "numbers")
 
@@ -182,6 +186,7 @@ def _kind(hint: Any) -> tuple[str | type, bool]:
 
 def fields(cls: type, prefix: str = "") -> list[dict[str, Any]]:
     """Every leaf of a config dataclass: ``{"name", "type", "nullable", "default", "help"}``, with
+    ``on`` for a part that can be switched off (type ``off``: whether it is on by default),
     ``maximum`` for numbers and ``choices`` for strings whose comment lists them (the class's own
     default; profiles change some, ``sparis config show`` prints them)."""
     rows: list[dict[str, Any]] = []
@@ -199,6 +204,7 @@ def fields(cls: type, prefix: str = "") -> list[dict[str, Any]]:
                         "type": "off",
                         "nullable": True,
                         "default": None,
+                        "on": getattr(defaults, f.name) is not None,  # the part's own default
                         "help": notes.get(f.name, ""),
                     }
                 )
@@ -324,6 +330,24 @@ def check_overrides(overrides: Any, rows: dict[str, dict[str, Any]] | None = Non
     return out
 
 
+def check_needs(is_on: Callable[[str], bool]) -> None:
+    """Raises :class:`ConfigError` where a part of :data:`NEEDS` is on and one it needs is off
+    (``is_on``: whether the part of that dotted name is on)."""
+    for part, needs in NEEDS.items():
+        if is_on(part):
+            for need in needs:
+                if not is_on(need):
+                    raise ConfigError(part, f"needs {need}, which this job switches off")
+
+
+def switched_on(overrides: dict[str, Any], name: str) -> bool | None:
+    """Whether ``overrides`` switch the part ``name`` on (a field of it set), off (it set to null), or
+    neither (None: its default holds)."""
+    if name in overrides and overrides[name] is None:
+        return False
+    return True if any(key.startswith(f"{name}.") for key in overrides) else None
+
+
 def flatten(data: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     """A nested config file (``{"loss": {"depth": 0.02}}``) as dotted overrides; dotted keys stay."""
     out: dict[str, Any] = {}
@@ -369,7 +393,19 @@ def apply(config: JobConfig, overrides: dict[str, Any]) -> JobConfig:
             else ("recon", name.split("."))
         )
         parts[root] = _set(parts[root], path, value, rows[name])
+    check_needs(lambda name: _get(parts, name) is not None)
     return JobConfig(**parts)
+
+
+def _get(parts: dict[str, Any], name: str) -> Any:
+    """The value of the dotted ``name`` in ``parts`` (roots sampling, priors, recon); None below a part
+    that is off."""
+    path = name.split(".")
+    root, *path = path if path[0] in ("sampling", "priors") else ["recon", *path]
+    obj = parts[root]
+    for head in path:
+        obj = None if obj is None else getattr(obj, head)
+    return obj
 
 
 def _set(obj: Any, path: list[str], value: Any, row: dict[str, Any]) -> Any:

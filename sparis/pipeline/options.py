@@ -195,7 +195,27 @@ def parse_options(values: dict[str, Any]) -> JobOptions:
     options = JobOptions(**values)
     if options.matcher == "onnx" and not options.onnx_model:
         raise OptionError("invalid_option", "onnx_model", "matcher onnx needs onnx_model")
+    _check_needs(options)
     return options
+
+
+def _check_needs(options: JobOptions) -> None:
+    """The parts a job's overrides switch on beside what they, or the options, switch off (the API's
+    early check, without the dataclasses; ``configtree.apply`` checks the resolved config)."""
+    from sparis.pipeline.configtree import ConfigError, check_needs, load_table, switched_on
+
+    overrides, rows = options.config or {}, load_table()
+
+    def is_on(name: str) -> bool:
+        if name == "priors.poses" and not options.refine_poses:
+            return False
+        on = switched_on(overrides, name)
+        return on if on is not None else rows[name]["on"]
+
+    try:
+        check_needs(is_on)
+    except ConfigError as err:
+        raise OptionError("invalid_option", f"config.{err.field}", err.message) from None
 
 
 def _config_overrides(value: Any) -> dict[str, Any]:

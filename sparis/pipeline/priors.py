@@ -63,6 +63,9 @@ def run_matches(
 def run_poses(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
     """Stage ``poses``: the selected views' poses refined from their matches (``config.poses``; None:
     the input's kept), stored for every later stage (:attr:`Bundle.c2w`)."""
+    if config.photometric is not None and (config.poses is None or config.stereo is None):
+        # configtree.apply refuses such a job; a PriorConfig built by hand gets the same word here
+        raise ValueError("priors.photometric needs priors.poses and priors.stereo")
     c2w = bundle.input_c2w
     if config.poses is None:
         bundle.write_poses(c2w, {"refined": False, "config": None})
@@ -77,7 +80,7 @@ def run_poses(bundle: Bundle, config: PriorConfig) -> dict[str, Any]:
     refined, info = refine_poses(torch.as_tensor(K[views]), torch.as_tensor(c2w[views]), tracks, config.poses)
     out = c2w.copy()
     out[views] = refined.numpy()
-    if config.photometric is not None and config.stereo is not None:
+    if config.photometric is not None:
         out[views], info["photometric"] = _align_photometric(bundle, views, out, tracks, config)
     info = {"refined": True, **info, "seconds": round(time.perf_counter() - start, 3), "config": asdict(pc)}
     bundle.write_poses(out, info)
