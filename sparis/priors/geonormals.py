@@ -26,6 +26,7 @@ from sparis.priors.planes import (
     textured_cells,
 )
 from sparis.priors.scene_planes import ScenePlaneConfig
+from sparis.priors.walls import cameras_up
 
 DEFAULT_PLANES = PlaneConfig()
 
@@ -57,6 +58,10 @@ class GeometryNormalConfig:
     scene_planes: ScenePlaneConfig | None = field(default_factory=ScenePlaneConfig)
     direction_deg: float = 5.0  #: fitted normals within this of each other count as one main direction
     min_direction_share: float = 0.05  #: a main direction carries at least this share of the inliers
+    #: the main direction nearest the cameras' up takes the world axis within this many degrees of it:
+    #: SLAM and motion-capture frames are levelled by gravity, and the images alone tilt the floor
+    #: (None: the images' direction as fitted; a frame not levelled by gravity, e.g. COLMAP's)
+    world_up_deg: float | None = 3.0
 
 
 def _fit(points: np.ndarray) -> tuple[np.ndarray, float]:
@@ -239,7 +244,28 @@ def scene_directions(
     if not world:
         return np.zeros((0, 3))
     weights = np.concatenate([f[:, 4] for f in first.values() if len(f)])
-    return main_directions(np.concatenate(world), weights, config)
+    directions = main_directions(np.concatenate(world), weights, config)
+    if config.world_up_deg is not None:
+        directions = level_up(directions, cameras_up(c2w[views]), config.world_up_deg)
+    return directions
+
+
+def level_up(directions: np.ndarray, up: np.ndarray, max_deg: float) -> np.ndarray:
+    """``directions`` ``(D, 3)`` (unit, world frame) with the one nearest ``up`` ``(3,)`` replaced by the
+    world axis nearest it, sign kept, where that axis lies within ``max_deg`` of it; else unchanged.
+
+    A gravity-levelled frame (SLAM, motion capture, ScanNet's) has its up on an axis; a frame that is
+    not (COLMAP's) has no axis within a few degrees of the floor but by chance, and is left alone."""
+    if not len(directions):
+        return directions
+    k = int(np.argmax(np.abs(directions @ up)))
+    axis = int(np.argmax(np.abs(directions[k])))
+    if np.degrees(np.arccos(min(1.0, abs(float(directions[k, axis]))))) > max_deg:
+        return directions
+    out = directions.copy()
+    out[k] = 0.0
+    out[k, axis] = np.sign(directions[k, axis])
+    return out
 
 
 def scene_geometry_normals(

@@ -5,6 +5,7 @@ import numpy as np
 from sparis.priors.geonormals import (
     GeometryNormalConfig,
     geometry_normals,
+    level_up,
     main_directions,
     region_planes,
     scene_geometry_normals,
@@ -114,3 +115,18 @@ def test_scene_normals_come_out_in_every_views_camera_frame():
         painted = np.abs(m).sum(-1) > 0
         assert painted.mean() > 0.9
         np.testing.assert_allclose(m[painted], np.broadcast_to(wall, m[painted].shape), atol=1e-6)
+
+
+def test_level_up_takes_the_world_axis_within_its_reach():
+    tilt = np.radians(1.0)
+    floor = np.array([np.sin(tilt), 0.0, -np.cos(tilt)])  # 1 degree off -z, pointing down
+    wall = np.array([0.0, 1.0, 0.0])
+    directions = np.stack([wall, floor])
+    up = np.array([0.1, 0.0, -0.995])  # the cameras' up, itself 6 degrees off: only a guide
+    levelled = level_up(directions, up / np.linalg.norm(up), 3.0)
+    np.testing.assert_allclose(levelled, [[0, 1, 0], [0, 0, -1]])  # the sign kept, the wall untouched
+    assert np.array_equal(directions[1], floor)  # the input is not changed in place
+    # 4 degrees off is beyond a 3 degree reach: a frame not levelled by gravity keeps its directions
+    far = np.array([np.sin(np.radians(4.0)), 0.0, np.cos(np.radians(4.0))])
+    np.testing.assert_array_equal(level_up(np.stack([wall, far]), np.array([0, 0, 1.0]), 3.0)[1], far)
+    assert level_up(np.zeros((0, 3)), np.array([0, 0, 1.0]), 3.0).shape == (0, 3)
