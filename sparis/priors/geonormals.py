@@ -62,6 +62,9 @@ class GeometryNormalConfig:
     #: SLAM and motion-capture frames are levelled by gravity, and the images alone tilt the floor
     #: (None: the images' direction as fitted; a frame not levelled by gravity, e.g. COLMAP's)
     world_up_deg: float | None = 3.0
+    #: once the floor took the world axis, main directions within this many degrees of horizontal (walls,
+    #: furniture faces) are made horizontal: walls stand plumb in a levelled frame (None: as fitted)
+    plumb_deg: float | None = 3.0
 
 
 def _fit(points: np.ndarray) -> tuple[np.ndarray, float]:
@@ -246,13 +249,17 @@ def scene_directions(
     weights = np.concatenate([f[:, 4] for f in first.values() if len(f)])
     directions = main_directions(np.concatenate(world), weights, config)
     if config.world_up_deg is not None:
-        directions = level_up(directions, cameras_up(c2w[views]), config.world_up_deg)
+        directions = level_up(directions, cameras_up(c2w[views]), config.world_up_deg, config.plumb_deg)
     return directions
 
 
-def level_up(directions: np.ndarray, up: np.ndarray, max_deg: float) -> np.ndarray:
+def level_up(
+    directions: np.ndarray, up: np.ndarray, max_deg: float, plumb_deg: float | None = None
+) -> np.ndarray:
     """``directions`` ``(D, 3)`` (unit, world frame) with the one nearest ``up`` ``(3,)`` replaced by the
     world axis nearest it, sign kept, where that axis lies within ``max_deg`` of it; else unchanged.
+    Where it was replaced, the others within ``plumb_deg`` of horizontal (perpendicular to that axis)
+    lose their component along it: walls made plumb.
 
     A gravity-levelled frame (SLAM, motion capture, ScanNet's) has its up on an axis; a frame that is
     not (COLMAP's) has no axis within a few degrees of the floor but by chance, and is left alone."""
@@ -265,6 +272,12 @@ def level_up(directions: np.ndarray, up: np.ndarray, max_deg: float) -> np.ndarr
     out = directions.copy()
     out[k] = 0.0
     out[k, axis] = np.sign(directions[k, axis])
+    if plumb_deg is not None:
+        along = out[:, axis].copy()  # sin of each direction's angle to horizontal
+        walls = np.abs(along) < np.sin(np.radians(plumb_deg))
+        walls[k] = False
+        out[walls, axis] = 0.0
+        out[walls] /= np.linalg.norm(out[walls], axis=1, keepdims=True)
     return out
 
 

@@ -130,3 +130,20 @@ def test_level_up_takes_the_world_axis_within_its_reach():
     far = np.array([np.sin(np.radians(4.0)), 0.0, np.cos(np.radians(4.0))])
     np.testing.assert_array_equal(level_up(np.stack([wall, far]), np.array([0, 0, 1.0]), 3.0)[1], far)
     assert level_up(np.zeros((0, 3)), np.array([0, 0, 1.0]), 3.0).shape == (0, 3)
+
+
+def test_level_up_makes_walls_within_reach_plumb():
+    up = np.array([0.0, 0.0, 1.0])
+    floor = np.array([0.0, np.sin(np.radians(1.0)), np.cos(np.radians(1.0))])
+    # a wall leaning 2 degrees (its normal 2 degrees above horizontal), one leaning 5, a bevel at 45
+    lean = np.array([np.cos(np.radians(2.0)), 0.0, np.sin(np.radians(2.0))])
+    far = np.array([0.0, np.cos(np.radians(5.0)), -np.sin(np.radians(5.0))])
+    bevel = np.array([np.sqrt(0.5), 0.0, np.sqrt(0.5)])
+    out = level_up(np.stack([floor, lean, far, bevel]), up, 3.0, plumb_deg=3.0)
+    np.testing.assert_allclose(out[:2], [[0, 0, 1], [1, 0, 0]], atol=1e-12)  # levelled, then plumb
+    np.testing.assert_array_equal(out[2:], [far, bevel])  # beyond reach: as fitted
+    # without a levelled floor nothing is made plumb: the frame may not be gravity's
+    tilted = np.array([np.sin(np.radians(10.0)), 0.0, np.cos(np.radians(10.0))])
+    np.testing.assert_array_equal(level_up(np.stack([tilted, lean]), up, 3.0, 3.0)[1], lean)
+    # plumb_deg None: the walls as fitted
+    np.testing.assert_array_equal(level_up(np.stack([floor, lean]), up, 3.0, None)[1], lean)
