@@ -63,8 +63,9 @@ class GeometryNormalConfig:
     #: (None: the images' direction as fitted; a frame not levelled by gravity, e.g. COLMAP's)
     world_up_deg: float | None = 3.0
     #: once the floor took the world axis, main directions within this many degrees of horizontal (walls,
-    #: furniture faces) are made horizontal: walls stand plumb in a levelled frame (None: as fitted)
-    plumb_deg: float | None = 3.0
+    #: furniture faces) are made horizontal: walls stand plumb in a levelled frame (None, the default: as
+    #: fitted; 3 made the cabinet's wall priors better but not its F, and realistic seed 8 lost 0.009)
+    plumb_deg: float | None = None
 
 
 def _fit(points: np.ndarray) -> tuple[np.ndarray, float]:
