@@ -274,7 +274,7 @@ def level_up(
     out[k] = 0.0
     out[k, axis] = np.sign(directions[k, axis])
     if plumb_deg is not None:
-        along = out[:, axis].copy()  # sin of each direction's angle to horizontal
+        along = out[:, axis]  # sin of each direction's angle to horizontal (read before it is zeroed)
         walls = np.abs(along) < np.sin(np.radians(plumb_deg))
         walls[k] = False
         out[walls, axis] = 0.0
