@@ -122,3 +122,77 @@ def ratio_by_depth(prior: np.ndarray, truth: np.ndarray, min_count: int = 20) ->
     rising with depth where the sensor's depth bias grows with range (or the prior's plane tilts away)."""
     ok = truth > 0
     return _medians_by(prior[ok], truth[ok] / prior[ok], "median", min_count)
+
+
+#: the sensor check's floor cells (metres), the least spread of z-depth among a cell's views that
+#: tells near readings from far ones, and the views a cell needs
+SENSOR_CELL_M = 0.1
+SENSOR_SPREAD_M = 0.8
+SENSOR_MIN_VIEWS = 3
+
+
+def sensor_depth_bias(
+    depths: list[np.ndarray], K: np.ndarray, c2w: np.ndarray, floor: np.ndarray, stride: int = 4
+) -> dict:
+    """Whether a depth sensor reads the floor deeper the farther it is, from its own maps alone: the same
+    10 cm cell of floor read by views at different depths. ``depths``: each view's z-depth map (metres,
+    0 a hole), ``K (V, 3, 3)``, ``c2w (V, 4, 4)`` (OpenCV axes, the poses the GT was fused with),
+    ``floor (4,)`` ``(n, d)``, ``n`` up.
+
+    A reading ``z (1 + k z)`` of a floor point seen from a camera ``H`` over the floor puts the point
+    ``H k z`` under it: so a cell's heights, view by view, fall with ``H z`` and ``k`` (per metre) is
+    their least-squares slope once each cell's mean is taken out (to first order: the reading's depth
+    stands for the true one, which puts ``k`` a few % low at 3-5 m). ``k`` 0: the sensor agrees with itself
+    at every range; a fused GT floor then lies where the floor is. ``k`` 0.01: at 3 m it reads 9 cm (3 %)
+    deep, the far floor of a GT fused from it bows down round the cameras."""
+    n, d = floor[:3] / np.linalg.norm(floor[:3]), float(floor[3]) / np.linalg.norm(floor[:3])
+    rows = []
+    for v, depth in enumerate(depths):
+        h, w = depth.shape
+        vv, uu = np.mgrid[0:h:stride, 0:w:stride]
+        z = depth[vv, uu].ravel()
+        ok = np.isfinite(z) & (z > 0)
+        rays = np.linalg.solve(K[v], np.stack([uu.ravel()[ok], vv.ravel()[ok], np.ones(ok.sum())]))
+        world = (c2w[v, :3, :3] @ (rays * z[ok])).T + c2w[v, :3, 3]
+        height = world @ n - d
+        near = np.abs(height) < FLOOR_BAND_M
+        if not near.any():
+            continue
+        cam_h = float(c2w[v, :3, 3] @ n - d)
+        cell = np.floor((world[near] - np.outer(height[near], n)) / SENSOR_CELL_M).astype(np.int64)
+        keys, inv = np.unique(cell, axis=0, return_inverse=True)
+        order = np.argsort(inv.ravel(), kind="stable")
+        groups = np.split(order, np.cumsum(np.bincount(inv.ravel()))[:-1])
+        hn, zn = height[near], z[ok][near]
+        for key, g in zip(keys, groups, strict=True):
+            if len(g) >= 3:  # a view's own reading of the cell: the median of its pixels there
+                rows.append((*key, v, np.median(hn[g]), np.median(zn[g]), cam_h))
+    if not rows:
+        return {"cells": 0}
+    table = np.asarray(rows, float)
+    _, cell_id = np.unique(table[:, :3], axis=0, return_inverse=True)
+    cell_id = cell_id.ravel()
+    keep = np.zeros(len(table), bool)
+    for c in np.unique(cell_id):
+        m = cell_id == c
+        keep |= m & (m.sum() >= SENSOR_MIN_VIEWS) & (np.ptp(table[m, 5]) >= SENSOR_SPREAD_M)
+    if not keep.any():
+        return {"cells": 0}
+    table, cell_id = table[keep], np.unique(cell_id[keep], return_inverse=True)[1].ravel()
+    hh, xx = table[:, 4], table[:, 6] * table[:, 5]
+    # h = f_c - k x per reading, each cell its own floor f_c: least squares reweighted by Cauchy's weight
+    # at 1 cm (a cell's reading that holds an object's foot is no floor)
+    k, w = 0.0, np.ones(len(hh))
+    for _ in range(10):
+        sw = np.bincount(cell_id, w)
+        hm, xm = np.bincount(cell_id, w * hh) / sw, np.bincount(cell_id, w * xx) / sw
+        dh, dx = hh - hm[cell_id], xx - xm[cell_id]
+        k = float(-((w * dh) @ dx) / max((w * dx) @ dx, 1e-12))
+        w = 1.0 / (1.0 + ((dh + k * dx) / 0.01) ** 2)
+    under = hh - (hm + k * xm)[cell_id]  # each reading's height over its cell's floor at zero depth
+    return {
+        "cells": int(cell_id.max()) + 1,
+        "readings": len(hh),
+        "k_per_m": round(k, 5),
+        "height_by_depth_m": _medians_by(table[:, 5], under, "median_m"),
+    }

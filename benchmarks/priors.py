@@ -14,7 +14,9 @@
   depth priors of all kinds each view gets (``all_kinds`` per view, ``all_kinds_targets_met``: every
   kind meets the accuracy targets and each view has 500 of them together); and the floor the priors
   stage found against the GT mesh's floor (``floor``, benchmarks.floor: its angle, the GT floor's
-  height over it, by distance from the cameras). ``--captured --windows``: the cabinet's two halves of
+  height over it, by distance from the cameras; ``floor.sensor``: whether the depth maps the GT was
+  fused from read one floor spot lower from farther away, benchmarks.floor ``sensor_depth_bias``).
+  ``--captured --windows``: the cabinet's two halves of
   19 views (benchmarks.reconstruct ``--windows``) instead. ``--slam-poses SEED``: the cabinet's rows only,
   its input poses moved as a SLAM system's are (the realistic toys' 1 cm and 0.5 degree RMS, drawn with
   SEED; benchmarks.scenes ``cabinet_scene``), the motion capture's kept for the pose errors.
@@ -139,6 +141,12 @@ def captured_row(
         surface[kind]["beyond_range"] = int(sum((~m).sum() for m in near.values()))
     plane_truth = {v: truth[names[v]] for v in stored.plane if names[v] in truth}
     floor = _floor(bundle, gt_mesh, scene.far, stored.plane, plane_truth)
+    if floor is not None:  # the depth the GT was fused from, read at several depths: does it agree?
+        from benchmarks.floor import sensor_depth_bias
+
+        have = [i for i, n in enumerate(scene.names) if n in truth]
+        maps = [truth[scene.names[i]] for i in have]
+        floor["sensor"] = sensor_depth_bias(maps, scene.K[have], scene.c2w[have], np.asarray(floor["found"]))
     counts = [len(p.depth) for p in views_priors.values()]
     stereo_counts = [len(p.depth) for p in stored.stereo.values()]
     every_kind = depth_priors_per_view(stored)

@@ -203,3 +203,36 @@ def test_true_depth_over_prior_depth_by_depth_by_hand():
     # the sensor hole (0) is left out; 3.0-3.5 m: ten at 1.02 and ten at 1.03, median 1.025
     assert out == {"1-1.5": {"points": 20, "median": 1.0}, "3-3.5": {"points": 20, "median": 1.025}}
     assert ratio_by_depth(prior[:5], truth[:5]) == {}  # under 20 a bin is not reported
+
+
+def _floor_depths(k_per_m: float) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
+    """Three cameras 1.2 m over the floor z = 0, pitched 30 degrees down and 1 m apart along +y (so one
+    floor spot is read at z-depths about 0.9 m apart), their depth maps read ``z (1 + k z)``."""
+    K = np.array([[150.0, 0, 80], [0, 150, 60], [0, 0, 1]])
+    s, c = np.sin(np.deg2rad(30)), np.cos(np.deg2rad(30))
+    R = np.stack([[1.0, 0, 0], [0, -s, -c], [0, c, -s]], 1)  # columns: camera x, y (down), z (forward)
+    v, u = np.mgrid[0:120, 0:160]
+    rays = np.linalg.solve(K, np.stack([u.ravel(), v.ravel(), np.ones(u.size)]))
+    dz = (R @ rays)[2]
+    z = np.where(dz < 0, 1.2 / np.maximum(-dz, 1e-9), 0.0)  # camera z 1: t is the z-depth
+    z = np.where(z < 6.0, z * (1 + k_per_m * z), 0.0).reshape(120, 160)
+    c2w = np.stack([np.eye(4)] * 3)
+    for i in range(3):
+        c2w[i, :3, :3], c2w[i, :3, 3] = R, [0.0, -1.0 * i, 1.2]
+    return [z] * 3, np.stack([K] * 3), c2w
+
+
+def test_sensor_depth_bias_by_hand():
+    from benchmarks.floor import sensor_depth_bias
+
+    floor = np.array([0, 0, 1.0, 0])
+    exact = sensor_depth_bias(*_floor_depths(0.0), floor, stride=1)
+    assert exact["cells"] > 100 and abs(exact["k_per_m"]) < 1e-4
+    assert all(abs(b["median_m"]) < 1e-3 for b in exact["height_by_depth_m"].values())
+    # read z (1 + 0.01 z) from 1.2 m up, a floor point lies 1.2 * 0.01 * z under the floor: read at
+    # 3.25 m (the 3-3.5 m bin's middle) it is at z = (sqrt(1 + 0.04 * 3.25) - 1) / 0.02 = 3.151 m, 3.78 cm
+    # under; k is first order (the reading's depth stands for the true one): 3-5 % low at 3-5 m
+    biased = sensor_depth_bias(*_floor_depths(0.01), floor, stride=1)
+    assert 0.009 < biased["k_per_m"] < 0.0101
+    assert biased["height_by_depth_m"]["3-3.5"]["median_m"] == pytest.approx(-0.0378, abs=2e-3)
+    assert sensor_depth_bias([np.zeros((120, 160))] * 3, *_floor_depths(0.0)[1:], floor)["cells"] == 0
