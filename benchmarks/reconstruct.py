@@ -15,6 +15,7 @@ JSON document.
     python -m benchmarks.reconstruct --scaling    # cost against views (cabinet 10/20/40) and resolution
     python -m benchmarks.reconstruct --windows    # the cabinet's walk in two halves, 19 views each
     python -m benchmarks.reconstruct --windows --slam-poses 0   # the same with SLAM-like poses (seed 0)
+    python -m benchmarks.reconstruct --windows --slam-poses 0 --cabinet-width 540   # at 540 x 405 pixels
 
 Every row is evaluated the same way (``benchmarks/scenes.py``): NeuRIS culling by the selected views'
 true cameras within the scene's depth range. Each scene runs in a spawned process, so its peak memory
@@ -72,8 +73,8 @@ def _prepare(job: dict, folder: Path):
 
     if job["kind"] == "cabinet":
         window = tuple(job["window"]) if job.get("window") else None
-        slam = job.get("slam_seed")
-        return cabinet_scene(folder, views=job["views"], window=window, slam_seed=slam)  # type: ignore[arg-type]
+        slam, width = job.get("slam_seed"), job.get("cabinet_width")
+        return cabinet_scene(folder, views=job["views"], window=window, slam_seed=slam, width=width)  # type: ignore[arg-type]
     return toy_scene(
         folder,
         job["seed"],
@@ -286,6 +287,12 @@ def _with_slam_poses(jobs: list[dict], seed: int) -> list[dict]:
     return [{**j, "row": f"{j['row']}-slam{seed}", "slam_seed": seed} for j in jobs if j["kind"] == "cabinet"]
 
 
+def _at_width(jobs: list[dict], width: int) -> list[dict]:
+    """The cabinet's jobs only, its images scaled to ``width`` pixels across (``--cabinet-width``)."""
+    cabinet = [j for j in jobs if j["kind"] == "cabinet"]
+    return [{**j, "row": f"{j['row']}-w{width}", "cabinet_width": width} for j in cabinet]
+
+
 def main(argv: list[str] | None = None) -> int:
     from benchmarks.common import machine
 
@@ -314,6 +321,13 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         metavar="SEED",
         help="cabinet rows only, their poses moved as a SLAM system's are (1 cm, 0.5 deg RMS, this seed)",
+    )
+    p.add_argument(
+        "--cabinet-width",
+        type=int,
+        default=None,
+        metavar="PIXELS",
+        help="cabinet rows only, its images scaled to this width (540: the held-out captures' 540 x 360)",
     )
     p.add_argument("--keep", default=None, help="save every row's meshes, views and output under this folder")
     p.add_argument(
@@ -353,6 +367,10 @@ def main(argv: list[str] | None = None) -> int:
     jobs = _jobs(args, base, rows_wanted)
     if args.slam_poses is not None:
         jobs = _with_slam_poses(jobs, args.slam_poses)
+    if args.cabinet_width is not None:
+        if not 64 <= args.cabinet_width <= 640:
+            p.error("--cabinet-width: from 64 to the capture's 640 pixels")
+        jobs = _at_width(jobs, args.cabinet_width)
     for job in _seeded(jobs, args.train_seeds):
         rows.append(run_scene({**job, "keep": str(Path(args.keep).resolve()) if args.keep else None}))
         print(json.dumps(rows[-1]), file=sys.stderr, flush=True)  # progress, and what a crash would lose

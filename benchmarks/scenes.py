@@ -134,13 +134,19 @@ def toy_scene(
 
 
 def cabinet_scene(
-    folder: Path, views: int = 20, window: tuple[int, int] | None = None, slam_seed: int | None = None
+    folder: Path,
+    views: int = 20,
+    window: tuple[int, int] | None = None,
+    slam_seed: int | None = None,
+    width: int | None = None,
 ) -> Scene:
     """The cabinet as RGB only (a copy of its transforms.json without depth, the images copied); with
     ``window`` (first, stop) only those frames of the arc, in capture order: a part of the walk, as a
     user's shorter capture would be. With ``slam_seed`` the method's poses are the motion-capture ones
     moved as a SLAM system's are (:data:`SLAM_POSES`, drawn with that seed); the scene's true poses, which
-    the evaluation uses, stay the motion capture's."""
+    the evaluation uses, stay the motion capture's. With ``width`` the images are scaled to that many
+    pixels across (the height in proportion, area-averaged, saved as PNG) and the intrinsics with them:
+    a capture at another sensor size, such as the held-out captures' 540 x 360."""
     from sparis.data.importers import load_dataset
 
     doc = json.loads((CABINET / "transforms.json").read_text())
@@ -153,6 +159,9 @@ def cabinet_scene(
     # a copy, not a link: the importers refuse paths that resolve outside the dataset folder
     shutil.copytree(CABINET / "images", folder / "images", dirs_exist_ok=True)
     shutil.copyfile(CABINET / "gt_mesh.ply", folder / "gt_mesh.ply")
+    if width is not None:
+        _scale_images(doc, folder, width)
+        (folder / "transforms.json").write_text(json.dumps(doc))
     ds = load_dataset(folder)
     c2w = np.stack([f.c2w for f in ds.frames])  # the motion capture's, in the importer's axes
     slam = ""
@@ -195,6 +204,31 @@ def true_depth(scene: Scene) -> dict[str, np.ndarray]:
     root = CABINET if (scene.dataset / "transforms.json").exists() else scene.dataset
     ds = load_dataset(root)
     return {f.name: read_depth(root / str(f.depth), ds.depth_scale) for f in ds.frames if f.depth}
+
+
+def _scale_images(doc: dict, folder: Path, width: int) -> None:
+    """Scale a nerfstudio ``doc``'s images in ``folder`` to ``width`` pixels across (PNG, area-averaged;
+    the JPEGs are not encoded twice) and its intrinsics with them (nerfstudio's principal point counts
+    from the first pixel's corner, so it scales as it is; docs/conventions.md)."""
+    from PIL import Image
+
+    s = width / doc["w"]
+    height = round(doc["h"] * s)
+    for frame in doc["frames"]:
+        src = folder / frame["file_path"]
+        with Image.open(src) as im:
+            im.convert("RGB").resize((width, height), Image.Resampling.BOX).save(src.with_suffix(".png"))
+        src.unlink()
+        frame["file_path"] = str(Path(frame["file_path"]).with_suffix(".png"))
+    sx, sy = width / doc["w"], height / doc["h"]
+    doc.update(
+        w=width,
+        h=height,
+        fl_x=doc["fl_x"] * sx,
+        fl_y=doc["fl_y"] * sy,
+        cx=doc["cx"] * sx,
+        cy=doc["cy"] * sy,
+    )
 
 
 def pose_errors(bundle, scene: Scene, trained: np.ndarray | None = None) -> dict:

@@ -146,6 +146,35 @@ def test_cabinet_slam_poses_move_the_inputs_and_keep_the_true_poses_for_evaluati
     np.testing.assert_array_equal(np.stack([f.c2w for f in load_dataset(again.dataset).frames]), given)
 
 
+def test_cabinet_at_another_width_scales_its_images_and_intrinsics(tmp_path):
+    from PIL import Image
+
+    from benchmarks.reconstruct import WINDOWS, _at_width, main
+    from benchmarks.scenes import cabinet_scene
+    from sparis.data.importers import load_dataset
+
+    window = WINDOWS[0]
+    full = cabinet_scene(tmp_path / "full", views=19, window=window)
+    half = cabinet_scene(tmp_path / "half", views=19, window=window, slam_seed=3, width=320)
+    assert (half.width, half.height) == (320, 240) and half.names == full.names
+    # fx 535.4 / 2; the file's cx 320.1 counts from the first pixel's corner: ours 320.1 / 2 - 0.5
+    np.testing.assert_allclose(full.K[0, :2, 2], [319.6, 247.1])
+    np.testing.assert_allclose(half.K[0], [[267.7, 0, 159.55], [0, 269.6, 123.3], [0, 0, 1]])
+    np.testing.assert_array_equal(half.c2w, full.c2w)  # the evaluation's true poses
+    frames = load_dataset(half.dataset).frames
+    with Image.open(half.dataset / frames[0].image) as im:
+        assert im.size == (320, 240)
+    # the SLAM poses come with the scaled images, as at full size
+    slam = cabinet_scene(tmp_path / "slam", views=19, window=window, slam_seed=3)
+    np.testing.assert_array_equal(
+        np.stack([f.c2w for f in frames]), np.stack([f.c2w for f in load_dataset(slam.dataset).frames])
+    )
+    jobs = _at_width([{"kind": "cabinet", "row": "frames-0-28"}, {"kind": "realistic", "row": "all"}], 540)
+    assert jobs == [{"kind": "cabinet", "row": "frames-0-28-w540", "cabinet_width": 540}]
+    with pytest.raises(SystemExit):
+        main(["--windows", "--cabinet-width", "700"])
+
+
 def _down_camera(x: float, y: float, height: float) -> np.ndarray:
     """A camera at ``(x, y, height)`` looking straight down (OpenCV axes: z forward is world -z)."""
     c2w = np.eye(4)
