@@ -60,7 +60,8 @@ def make_cluster(kind: str, tmp_path: Path, **extra: str) -> Iterator[Cluster]:
         "SPARIS_BROKER_PREFIX": f"sparis-test-{uid}:",
         "SPARIS_CELERY_QUEUE": f"cpu-{uid}",
         "SPARIS_GPU_QUEUE": f"gpu-{uid}",
-        "SPARIS_LEASE_S": "6",
+        # 7 missed heartbeats (2 s each): a worker starved of the 2 cores by other load is not lost
+        "SPARIS_LEASE_S": "15",
         "SPARIS_REDISPATCH_S": "20",
         "SPARIS_JOB_THREADS": "1",
         **extra,

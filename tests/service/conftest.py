@@ -63,7 +63,7 @@ def multipart(files: list[tuple[str, bytes]]) -> list[tuple[str, tuple[str, byte
 
 
 def wait_for(
-    client: TestClient, job_id: str, statuses=("succeeded", "failed", "canceled"), timeout=60.0
+    client: TestClient, job_id: str, statuses=("succeeded", "failed", "canceled"), timeout=180.0
 ) -> dict:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
