@@ -66,6 +66,11 @@ class GeometryNormalConfig:
     #: furniture faces) are made horizontal: walls stand plumb in a levelled frame (None, the default: as
     #: fitted; 3 made the cabinet's wall priors better but not its F, and realistic seed 8 lost 0.009)
     plumb_deg: float | None = None
+    #: in a levelled frame (world_up_deg set), where no main direction lies within this many degrees of
+    #: the cameras' up, the world axis nearest it joins them, when that axis is as near: a plain floor
+    #: can give no region plane of its own (the cabinet's frames 29-57 at 540 pixels across: walls and a
+    #: diagonal only), and without its direction no floor is found (None: off)
+    up_axis_deg: float | None = 25.0
 
 
 def _fit(points: np.ndarray) -> tuple[np.ndarray, float]:
@@ -250,8 +255,27 @@ def scene_directions(
     weights = np.concatenate([f[:, 4] for f in first.values() if len(f)])
     directions = main_directions(np.concatenate(world), weights, config)
     if config.world_up_deg is not None:
-        directions = level_up(directions, cameras_up(c2w[views]), config.world_up_deg, config.plumb_deg)
+        up = cameras_up(c2w[views])
+        if config.up_axis_deg is not None:
+            directions = with_up_axis(directions, up, config.up_axis_deg)
+        directions = level_up(directions, up, config.world_up_deg, config.plumb_deg)
     return directions
+
+
+def with_up_axis(directions: np.ndarray, up: np.ndarray, max_deg: float) -> np.ndarray:
+    """``directions`` ``(D, 3)`` (unit, world frame) with the world axis nearest ``up`` ``(3,)`` (unit)
+    appended, signed toward it, where none of them lies within ``max_deg`` of ``up`` (sign ignored) and
+    the axis does; else unchanged: a levelled frame's floor lies on that axis whether or not its images
+    fitted a plane to it."""
+    cos_max = np.cos(np.deg2rad(max_deg))
+    if len(directions) and np.abs(directions @ up).max() >= cos_max:
+        return directions
+    axis = int(np.argmax(np.abs(up)))
+    if abs(float(up[axis])) < cos_max:
+        return directions
+    new = np.zeros(3)
+    new[axis] = np.sign(up[axis])
+    return np.vstack([directions.reshape(-1, 3), new])
 
 
 def level_up(

@@ -9,6 +9,7 @@ from sparis.priors.geonormals import (
     main_directions,
     region_planes,
     scene_geometry_normals,
+    with_up_axis,
 )
 from sparis.priors.planes import PlaneConfig
 
@@ -130,6 +131,21 @@ def test_level_up_takes_the_world_axis_within_its_reach():
     far = np.array([np.sin(np.radians(4.0)), 0.0, np.cos(np.radians(4.0))])
     np.testing.assert_array_equal(level_up(np.stack([wall, far]), np.array([0, 0, 1.0]), 3.0)[1], far)
     assert level_up(np.zeros((0, 3)), np.array([0, 0, 1.0]), 3.0).shape == (0, 3)
+
+
+def test_with_up_axis_adds_the_floor_axis_only_where_no_direction_is_near_up():
+    wall_x, wall_y = np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
+    diagonal = np.array([0.0, np.sqrt(0.5), np.sqrt(0.5)])  # 45 degrees off up: no floor
+    up = np.array([np.sin(np.radians(10.0)), 0.0, -np.cos(np.radians(10.0))])  # 10 degrees off -z
+    out = with_up_axis(np.stack([wall_x, wall_y, diagonal]), up, 25.0)
+    np.testing.assert_array_equal(out, [wall_x, wall_y, diagonal, [0, 0, -1]])  # signed toward up
+    # a direction 20 degrees off up (sign ignored) is within 25: the floor's own, nothing added
+    near = -np.array([np.sin(np.radians(30.0)), 0.0, -np.cos(np.radians(30.0))])
+    np.testing.assert_array_equal(with_up_axis(np.stack([wall_y, near]), up, 25.0), [wall_y, near])
+    # cameras' up 30 degrees off every axis: no axis to trust, unchanged
+    tilted = np.array([np.sin(np.radians(30.0)), 0.0, np.cos(np.radians(30.0))])
+    np.testing.assert_array_equal(with_up_axis(np.stack([wall_y]), tilted, 25.0), [wall_y])
+    np.testing.assert_array_equal(with_up_axis(np.zeros((0, 3)), up, 25.0), [[0, 0, -1]])
 
 
 def test_level_up_makes_walls_within_reach_plumb():
