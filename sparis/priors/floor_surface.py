@@ -94,6 +94,8 @@ def fit_floor_surface(
     above_m: float,
     min_points: int = 200,
     rounds: int = 8,
+    curvature_cell_m: float | None = None,
+    folds: int = 5,
 ) -> FloorSurface | None:
     """The floor's height field from the world prior points ``(N, 3)`` within ``band_m`` of the plane
     ``floor`` ``(4,)`` ``(n, d)`` (``n`` up): least squares reweighted by Cauchy's weight at ``scale_m``
@@ -101,6 +103,9 @@ def fit_floor_surface(
     everything and what stands on it has its feet in the band, so points over the surface fade sooner
     (the TUM cabinet's windows: the GT floor within 5 cm of the surface 75 / 71 % symmetric at 2 cm,
     77 / 79 % with 1 cm above). None when under ``min_points`` lie in the band.
+
+    With ``curvature_cell_m`` the quadratic terms are kept only where the points support them
+    (:func:`needs_curvature`); else the surface is a tilted plane (its curvature coefficients 0).
     """
     n, d = floor[:3] / np.linalg.norm(floor[:3]), float(floor[3])
     height = points @ n - d
@@ -117,10 +122,65 @@ def fit_floor_surface(
     # one and clamping it afterwards moved the cabinet's far floor 2-7 cm (a throw-away comparison)
     A = _quadratic(np.clip(ab, lo, hi))
     y = near @ n - d
+    terms = 6
+    if curvature_cell_m is not None:
+        cells = np.floor(near @ axes.T / curvature_cell_m).astype(np.int64)
+        terms = 6 if needs_curvature(ab, y, cells, scale_m, above_m, rounds, folds) else 3
+    coeffs = _robust_fit(A, y, np.ones(len(y), bool), terms, scale_m, above_m, rounds)
+    return FloorSurface(n, d, axes, centre, scale, lo, hi, coeffs)
+
+
+def _robust_fit(
+    A: np.ndarray, y: np.ndarray, use: np.ndarray, terms: int, scale_m: float, above_m: float, rounds: int
+) -> np.ndarray:
+    """``(6,)`` the coefficients of the first ``terms`` columns of ``A`` ``(N, 6)`` (the rest 0), fitted
+    to ``y`` ``(N,)`` at rows ``use`` by least squares reweighted with the asymmetric Cauchy weight."""
+    A, y = A[use], y[use]
     coeffs = np.zeros(6)
     for _ in range(rounds):
         r = y - A @ coeffs
         w = 1.0 / (1.0 + (r / np.where(r > 0, above_m, scale_m)) ** 2)
         sw = np.sqrt(w)
-        coeffs = np.linalg.lstsq(A * sw[:, None], y * sw, rcond=None)[0]
-    return FloorSurface(n, d, axes, centre, scale, lo, hi, coeffs)
+        coeffs[:terms] = np.linalg.lstsq(A[:, :terms] * sw[:, None], y * sw, rcond=None)[0]
+    return coeffs
+
+
+def _cauchy_loss(r: np.ndarray, scale_m: float, above_m: float) -> float:
+    return float(np.log1p((r / np.where(r > 0, above_m, scale_m)) ** 2).sum())
+
+
+def needs_curvature(
+    ab: np.ndarray,
+    y: np.ndarray,
+    cells: np.ndarray,
+    scale_m: float,
+    above_m: float,
+    rounds: int = 8,
+    folds: int = 5,
+) -> bool:
+    """Whether the quadratic height field predicts floor it was not fitted to better than the tilted
+    plane does: ``folds``-fold cross-validation over blocks of the floor (``cells`` ``(N, 2)``, each
+    point's integer cell in the plane), by the Cauchy loss the fit minimises. ``ab`` ``(N, 2)`` the
+    points' scaled plane coordinates, ``y`` ``(N,)`` their heights over the plane. Each fold's surface
+    is clamped to its own points' 2-98 % range, as the surface is to all of them: beyond its points it
+    is flat, and so it predicts a held-out block.
+
+    Blocks, not points: the points crowd round what the cameras look at, and a curve fitted to one
+    crowd bends away where there is none (the TUM cabinet's frames 29-57 at 540 pixels across: 11 cm
+    down 1.5 m from the cabinet, the GT floor within 5 cm of the surface 62 %, of the tilted plane
+    90 %); a held-out block tells whether the curve carries across the floor. Fold of a block: seeded
+    (0), so the same points choose the same."""
+    _, block = np.unique(cells, axis=0, return_inverse=True)
+    block = block.ravel()
+    fold = np.random.default_rng(0).integers(0, folds, block.max() + 1)[block]
+    loss = {3: 0.0, 6: 0.0}
+    for f in range(folds):
+        held = fold == f
+        if not held.any() or held.all():
+            continue
+        lo, hi = np.percentile(ab[~held], 2, axis=0), np.percentile(ab[~held], 98, axis=0)
+        A = _quadratic(np.clip(ab, lo, hi))
+        for terms in loss:
+            coeffs = _robust_fit(A, y, ~held, terms, scale_m, above_m, rounds)
+            loss[terms] += _cauchy_loss(y[held] - A[held] @ coeffs, scale_m, above_m)
+    return loss[6] < loss[3]

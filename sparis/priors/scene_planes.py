@@ -105,6 +105,9 @@ class ScenePlaneConfig:
     floor_surface_band_m: float | None = 0.12
     floor_surface_scale_m: float = 0.02  #: ... reweighted by Cauchy's weight at this residual under it
     floor_surface_above_m: float = 0.01  #: ... and this over it (what stands on the floor is over it)
+    #: ... curved only where the curve predicts blocks of this size (metres) it was not fitted to
+    #: better than a tilted plane does (floor_surface.needs_curvature; None: always curved)
+    floor_surface_curvature_cell_m: float | None = 0.5
 
 
 def local_normals(points: np.ndarray, pixel: np.ndarray, k: int) -> np.ndarray:
@@ -767,7 +770,7 @@ def add_scene_planes(
     if floor_at is not None and up_floor is not None and config.floor_surface_band_m is not None:
         surface = fit_floor_surface(
             world_all, up_floor, config.floor_surface_band_m, config.floor_surface_scale_m,
-            config.floor_surface_above_m,
+            config.floor_surface_above_m, curvature_cell_m=config.floor_surface_curvature_cell_m,
         )  # fmt: skip
         if surface is not None:
             out = {v: on_surface(pl, K[v], c2w[v], surface, floor_at, h * w) for v, pl in out.items()}

@@ -137,3 +137,26 @@ def test_scene_plane_of_decodes_both_label_forms():
     region = np.array([5, SCENE_LABEL + 2, SCENE_LABEL + 3 * cells + 5, WALL_LABEL + 2], np.int64)
     # a view's own region, plane 2 near its priors, plane 2 by colour region 5, a wall
     assert scene_plane_of(region, cells).tolist() == [-1, 2, 2, -1]
+
+
+def test_a_curve_is_kept_only_where_held_out_floor_bears_it_out():
+    bowl = _bowl(curve=0.02)
+    bowl[:, 2] += np.random.default_rng(1).normal(0, 0.004, len(bowl))  # a real bowl, seen everywhere
+    curved = fit_floor_surface(bowl, UP, band_m=0.12, scale_m=0.02, above_m=0.01, curvature_cell_m=0.5)
+    assert curved is not None
+    np.testing.assert_allclose(curved.height(np.array([[1.0, 0.0, 0.0]])), [0.02], atol=2e-3)
+    # a flat floor tilted 1 cm per metre, its points crowded round what the cameras look at: 3,000
+    # within 0.5 m of the origin, where they bend down along y (a low object's edge, 10 cm at 0.5 m),
+    # and 200 spread to 3 m
+    rng = np.random.default_rng(2)
+    crowd = rng.uniform(-0.5, 0.5, (3000, 2))
+    spread = rng.uniform(-3, 3, (200, 2))
+    z = np.r_[0.01 * crowd[:, 0] - 0.4 * crowd[:, 1] ** 2, 0.01 * spread[:, 0]]
+    points = np.c_[np.r_[crowd, spread], z + rng.normal(0, 0.004, len(z))]
+    always = fit_floor_surface(points, UP, band_m=0.12, scale_m=0.02, above_m=0.01)
+    chosen = fit_floor_surface(points, UP, band_m=0.12, scale_m=0.02, above_m=0.01, curvature_cell_m=0.5)
+    assert always is not None and chosen is not None
+    np.testing.assert_array_equal(chosen.coeffs[3:], 0)  # held-out blocks bear no curve out: a plane
+    far = np.array([[0.0, 2.5, 0.0], [0.0, -2.5, 0.0]])  # the true floor is at 0 there
+    assert (np.abs(chosen.height(far)) < 0.05).all()
+    assert (always.height(far) < -0.25).all()  # the crowd's curve, carried 2 m on
