@@ -20,10 +20,13 @@
   19 views (benchmarks.reconstruct ``--windows``) instead. ``--slam-poses SEED``: the cabinet's rows only,
   its input poses moved as a SLAM system's are (the realistic toys' 1 cm and 0.5 degree RMS, drawn with
   SEED; benchmarks.scenes ``cabinet_scene``), the motion capture's kept for the pose errors.
+  ``--cabinet-width PIXELS``: the cabinet's rows only, its images scaled to that width (540: the held-out
+  captures'), its sensor depth read at the scaled pixels. ``--config JSON``: method config fields over
+  the defaults (a priors variant side by side in minutes, without training).
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
-or ``python -m benchmarks.priors --captured [--only cabinet | --windows] [--slam-poses SEED]``. Prints one
-JSON document.
+or ``python -m benchmarks.priors --captured [--only cabinet | --windows] [--slam-poses SEED]
+[--cabinet-width 540] [--config '{"priors.geometry_normals.world_up_deg": 5}']``. Prints one JSON document.
 """
 
 from __future__ import annotations
@@ -81,10 +84,13 @@ def captured_row(
     folder: Path,
     window: tuple[int, int] | None = None,
     slam_seed: int | None = None,
+    width: int | None = None,
+    config: dict | None = None,
 ) -> dict:
     """One captured scene through the job's stages up to the priors; their accuracy per view (the
     cabinet: only frames ``window`` (first, stop) when given, its poses moved as SLAM's with
-    ``slam_seed``)."""
+    ``slam_seed``, its images scaled to ``width`` pixels across); ``config``: method config fields
+    (dotted names) over the defaults."""
     import trimesh
 
     from benchmarks.scenes import cabinet_scene, pose_errors, toy_scene, true_depth
@@ -97,10 +103,11 @@ def captured_row(
     from sparis.priors.codec import read_priors
 
     if kind == "cabinet":
-        scene = cabinet_scene(folder / "data", views=views, window=window, slam_seed=slam_seed)
+        scene = cabinet_scene(folder / "data", views=views, window=window, slam_seed=slam_seed, width=width)
     else:
         scene = toy_scene(folder / "data", seed, views, realistic=True)
-    sampling, priors, recon = configs(parse_options({"views": scene.views} if scene.views else {}))
+    options = {"views": scene.views} if scene.views else {}
+    sampling, priors, recon = configs(parse_options({**options, **({"config": config} if config else {})}))
     bundle = Bundle.create(folder / "scene.zarr", stages=NAMES)
     ctx = StageContext(bundle, scene.dataset, None, sampling, priors, recon)
     seconds = {}
@@ -268,17 +275,27 @@ def _stereo_density(bundle, counts: list[int], config) -> float | None:
     return round(sum(counts) / (len(counts) * (width // scale) * (height // scale)), 4)
 
 
-def captured(only: str | None, views: int, windows: bool = False, slam_seed: int | None = None) -> None:
+def captured(
+    only: str | None,
+    views: int,
+    windows: bool = False,
+    slam_seed: int | None = None,
+    width: int | None = None,
+    config: dict | None = None,
+) -> None:
     from benchmarks.reconstruct import WINDOW_VIEWS, WINDOWS
 
     if windows:  # (kind, seed, views, window, folder name)
         jobs = [("cabinet", 0, WINDOW_VIEWS, (a, b), f"cabinet-{a}-{b}") for a, b in WINDOWS]
     else:
         jobs = [(k, s, views, None, f"{k}-{s}") for k, s in CAPTURED if not only or only in (k, f"{k}-{s}")]
-    if slam_seed is not None:  # the cabinet's poses moved as SLAM's: the toys' are already
+    if slam_seed is not None or width is not None:  # the cabinet's poses or size: the toys' have theirs
         jobs = [j for j in jobs if j[0] == "cabinet"]
     with tempfile.TemporaryDirectory() as tmp:
-        rows = [captured_row(k, s, n, Path(tmp) / name, window, slam_seed) for k, s, n, window, name in jobs]
+        rows = [
+            captured_row(k, s, n, Path(tmp) / name, window, slam_seed, width, config)
+            for k, s, n, window, name in jobs
+        ]
     print(
         json.dumps(
             {
@@ -287,7 +304,8 @@ def captured(only: str | None, views: int, windows: bool = False, slam_seed: int
                     "views": WINDOW_VIEWS if windows else views,
                     "windows": WINDOWS if windows else None,
                     "slam_poses": slam_seed,
-                    "options": "defaults (xfeat, angular filter)",
+                    "cabinet_width": width,
+                    "options": config or "defaults (xfeat, angular filter)",
                 },
                 "targets": CAPTURED_TARGETS,
                 "scenes": rows,
@@ -313,6 +331,16 @@ def main() -> None:
         metavar="SEED",
         help="with --captured: the cabinet only, its poses moved as SLAM's (1 cm, 0.5 deg RMS, this seed)",
     )
+    parser.add_argument(
+        "--cabinet-width",
+        type=int,
+        default=None,
+        metavar="PIXELS",
+        help="with --captured: the cabinet only, its images scaled to this width (540: the held-out size)",
+    )
+    parser.add_argument(
+        "--config", default=None, help='with --captured: method config fields as JSON, {"priors.seed": 1}'
+    )
     parser.add_argument("--seeds", type=int, nargs="+", default=[7, 8, 9])
     parser.add_argument("--views", type=int, default=20)
     parser.add_argument("--runs", type=int, default=3)
@@ -321,7 +349,22 @@ def main() -> None:
     parser.add_argument("--max-keypoints", type=int, default=4096)
     args = parser.parse_args()
     if args.captured:
-        captured(args.only, args.views, args.windows, args.slam_poses)
+        config = None
+        if args.config:
+            try:
+                config = json.loads(args.config)
+            except json.JSONDecodeError as err:
+                parser.error(f"--config: not JSON ({err})")
+            from sparis.pipeline.options import OptionError, parse_options
+            from sparis.pipeline.run import configs
+
+            try:  # a bad field fails here, not after the first scene's stages
+                configs(parse_options({"config": config}))
+            except OptionError as err:
+                parser.error(f"--config: {err}")
+        if args.cabinet_width is not None and not 64 <= args.cabinet_width <= 640:
+            parser.error("--cabinet-width: from 64 to the capture's 640 pixels")
+        captured(args.only, args.views, args.windows, args.slam_poses, args.cabinet_width, config)
         return
     config = PriorConfig(
         matcher=MatcherConfig(

@@ -203,7 +203,21 @@ def true_depth(scene: Scene) -> dict[str, np.ndarray]:
         return {f.name: m for f, m in zip(ev.frames, maps, strict=True)}
     root = CABINET if (scene.dataset / "transforms.json").exists() else scene.dataset
     ds = load_dataset(root)
-    return {f.name: read_depth(root / str(f.depth), ds.depth_scale) for f in ds.frames if f.depth}
+    maps = {f.name: read_depth(root / str(f.depth), ds.depth_scale) for f in ds.frames if f.depth}
+    # the cabinet scaled (--cabinet-width): its priors' pixels are the scaled images'
+    return {n: depth_at_size(m, scene.width, scene.height) for n, m in maps.items()}
+
+
+def depth_at_size(depth: np.ndarray, width: int, height: int) -> np.ndarray:
+    """``depth`` ``(H, W)`` read at the pixel centres of an image of ``width`` x ``height`` covering the
+    same view (the nearest reading, not a mean: a mean across an edge is a depth nothing has; 0, no
+    reading, stays 0). Unchanged at its own size."""
+    h, w = depth.shape
+    if (w, h) == (width, height):
+        return depth
+    cols = np.minimum(((np.arange(width) + 0.5) * w / width).astype(int), w - 1)
+    rows = np.minimum(((np.arange(height) + 0.5) * h / height).astype(int), h - 1)
+    return depth[rows[:, None], cols[None, :]]
 
 
 def _scale_images(doc: dict, folder: Path, width: int) -> None:

@@ -234,6 +234,17 @@ def test_true_depth_over_prior_depth_by_depth_by_hand():
     assert ratio_by_depth(prior[:5], truth[:5]) == {}  # under 20 a bin is not reported
 
 
+def test_depth_at_size_reads_the_nearest_pixel_centre():
+    from benchmarks.scenes import depth_at_size
+
+    depth = np.arange(24, dtype=float).reshape(4, 6)
+    np.testing.assert_array_equal(depth_at_size(depth, 6, 4), depth)
+    # 6 -> 3 across: centres 0.5, 1.5, 2.5 read source columns 1, 3, 5; 4 -> 2 down: rows 1, 3
+    np.testing.assert_array_equal(depth_at_size(depth, 3, 2), [[7.0, 9.0, 11.0], [19.0, 21.0, 23.0]])
+    # 4 -> 3 across (as 640 -> 480): centres 0.5, 1.5, 2.5 at 0.667, 2.0, 3.333 read columns 0, 2, 3
+    np.testing.assert_array_equal(depth_at_size(depth[:1, :4], 3, 1), [[0.0, 2.0, 3.0]])
+
+
 def _floor_depths(k_per_m: float) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
     """Three cameras 1.2 m over the floor z = 0, pitched 30 degrees down and 1 m apart along +y (so one
     floor spot is read at z-depths about 0.9 m apart), their depth maps read ``z (1 + k z)``."""
