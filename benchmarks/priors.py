@@ -26,7 +26,7 @@
 
 Usage: ``python -m benchmarks.priors [--seeds 7 8 9] [--runs 3] [--matcher xfeat] [--xfeat-matcher guided]``
 or ``python -m benchmarks.priors --captured [--only cabinet | --windows] [--slam-poses SEED]
-[--cabinet-width 540] [--config '{"priors.geometry_normals.world_up_deg": 5}']``. Prints one JSON document.
+[--cabinet-width 540] [--config '{"priors.geometry_normals.world_up_deg": null}']``. Prints one JSON document.
 """
 
 from __future__ import annotations

@@ -59,9 +59,10 @@ class GeometryNormalConfig:
     direction_deg: float = 5.0  #: fitted normals within this of each other count as one main direction
     min_direction_share: float = 0.05  #: a main direction carries at least this share of the inliers
     #: the main direction nearest the cameras' up takes the world axis within this many degrees of it:
-    #: SLAM and motion-capture frames are levelled by gravity, and the images alone tilt the floor
-    #: (None: the images' direction as fitted; a frame not levelled by gravity, e.g. COLMAP's)
-    world_up_deg: float | None = 3.0
+    #: SLAM and motion-capture frames are levelled by gravity, and the images alone tilt the floor (the
+    #: cabinet's windows at 540 pixels by 3.0-4.3 degrees, past the 3 of stop 48) (None: the images'
+    #: direction as fitted; a frame not levelled by gravity, e.g. COLMAP's)
+    world_up_deg: float | None = 5.0
     #: once the floor took the world axis, main directions within this many degrees of horizontal (walls,
     #: furniture faces) are made horizontal: walls stand plumb in a levelled frame (None, the default: as
     #: fitted; 3 made the cabinet's wall priors better but not its F, and realistic seed 8 lost 0.009)

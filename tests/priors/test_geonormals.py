@@ -131,6 +131,14 @@ def test_level_up_takes_the_world_axis_within_its_reach():
     far = np.array([np.sin(np.radians(4.0)), 0.0, np.cos(np.radians(4.0))])
     np.testing.assert_array_equal(level_up(np.stack([wall, far]), np.array([0, 0, 1.0]), 3.0)[1], far)
     assert level_up(np.zeros((0, 3)), np.array([0, 0, 1.0]), 3.0).shape == (0, 3)
+    # the default reach (5 degrees) takes it: the cabinet's frames 0-28 at 540 pixels fitted their
+    # floor 3.03 degrees off z on one machine (4.3 on another), past the 3 degrees of stop 48
+    reach = GeometryNormalConfig().world_up_deg
+    np.testing.assert_allclose(level_up(np.stack([wall, far]), np.array([0, 0, 1.0]), reach)[1], [0, 0, 1])
+    fitted = np.array([0.0384, 0.0363, 0.9986])
+    fitted /= np.linalg.norm(fitted)
+    assert 3.0 < np.degrees(np.arccos(fitted[2])) < 3.1
+    np.testing.assert_allclose(level_up(fitted[None], np.array([0, 0, 1.0]), reach), [[0, 0, 1]])
 
 
 def test_with_up_axis_adds_the_floor_axis_only_where_no_direction_is_near_up():
