@@ -67,10 +67,11 @@ class GeometryNormalConfig:
     #: furniture faces) are made horizontal: walls stand plumb in a levelled frame (None, the default: as
     #: fitted; 3 made the cabinet's wall priors better but not its F, and realistic seed 8 lost 0.009)
     plumb_deg: float | None = None
-    #: in a levelled frame (world_up_deg set), where no main direction lies within this many degrees of
-    #: the cameras' up, the world axis nearest it joins them, when that axis is as near: a plain floor
-    #: can give no region plane of its own (the cabinet's frames 29-57 at 540 pixels across: walls and a
-    #: diagonal only), and without its direction no floor is found (None: off)
+    #: in a levelled frame (world_up_deg set), the world axis nearest the cameras' up, where it lies
+    #: within this many degrees of that up, joins the main directions when none lies within world_up_deg
+    #: of it: a plain floor can give no region plane of its own, or one tilted past the snap (the
+    #: cabinet's frames 29-57 at 540 pixels across: walls and a diagonal only; under SLAM draw 2 a
+    #: direction 10.4 degrees off), and without its direction no level floor is found (None: off)
     up_axis_deg: float | None = 25.0
 
 
@@ -258,21 +259,21 @@ def scene_directions(
     if config.world_up_deg is not None:
         up = cameras_up(c2w[views])
         if config.up_axis_deg is not None:
-            directions = with_up_axis(directions, up, config.up_axis_deg)
+            directions = with_up_axis(directions, up, config.world_up_deg, config.up_axis_deg)
         directions = level_up(directions, up, config.world_up_deg, config.plumb_deg)
     return directions
 
 
-def with_up_axis(directions: np.ndarray, up: np.ndarray, max_deg: float) -> np.ndarray:
+def with_up_axis(directions: np.ndarray, up: np.ndarray, near_deg: float, reach_deg: float) -> np.ndarray:
     """``directions`` ``(D, 3)`` (unit, world frame) with the world axis nearest ``up`` ``(3,)`` (unit)
-    appended, signed toward it, where none of them lies within ``max_deg`` of ``up`` (sign ignored) and
-    the axis does; else unchanged: a levelled frame's floor lies on that axis whether or not its images
-    fitted a plane to it."""
-    cos_max = np.cos(np.deg2rad(max_deg))
-    if len(directions) and np.abs(directions @ up).max() >= cos_max:
-        return directions
+    appended, signed toward it, where that axis lies within ``reach_deg`` of ``up`` and none of the
+    directions lies within ``near_deg`` of the axis (sign ignored); else unchanged. A levelled frame's
+    floor lies on that axis whether its images fitted no plane to it or one tilted past ``level_up``'s
+    snap (``near_deg``, the same reach): the floor pass then has the level direction to look along."""
     axis = int(np.argmax(np.abs(up)))
-    if abs(float(up[axis])) < cos_max:
+    if abs(float(up[axis])) < np.cos(np.deg2rad(reach_deg)):
+        return directions
+    if len(directions) and np.abs(directions[:, axis]).max() >= np.cos(np.deg2rad(near_deg)):
         return directions
     new = np.zeros(3)
     new[axis] = np.sign(up[axis])

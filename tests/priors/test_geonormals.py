@@ -141,19 +141,24 @@ def test_level_up_takes_the_world_axis_within_its_reach():
     np.testing.assert_allclose(level_up(fitted[None], np.array([0, 0, 1.0]), reach), [[0, 0, 1]])
 
 
-def test_with_up_axis_adds_the_floor_axis_only_where_no_direction_is_near_up():
+def test_with_up_axis_adds_the_floor_axis_only_where_no_direction_is_near_it():
     wall_x, wall_y = np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
     diagonal = np.array([0.0, np.sqrt(0.5), np.sqrt(0.5)])  # 45 degrees off up: no floor
     up = np.array([np.sin(np.radians(10.0)), 0.0, -np.cos(np.radians(10.0))])  # 10 degrees off -z
-    out = with_up_axis(np.stack([wall_x, wall_y, diagonal]), up, 25.0)
+    out = with_up_axis(np.stack([wall_x, wall_y, diagonal]), up, 5.0, 25.0)
     np.testing.assert_array_equal(out, [wall_x, wall_y, diagonal, [0, 0, -1]])  # signed toward up
-    # a direction 20 degrees off up (sign ignored) is within 25: the floor's own, nothing added
-    near = -np.array([np.sin(np.radians(30.0)), 0.0, -np.cos(np.radians(30.0))])
-    np.testing.assert_array_equal(with_up_axis(np.stack([wall_y, near]), up, 25.0), [wall_y, near])
+    # a direction 4 degrees off z (sign ignored) is within 5 of the axis: level_up snaps it, nothing added
+    near = -np.array([np.sin(np.radians(4.0)), 0.0, np.cos(np.radians(4.0))])
+    np.testing.assert_array_equal(with_up_axis(np.stack([wall_y, near]), up, 5.0, 25.0), [wall_y, near])
+    # one 10 degrees off z (the cabinet's frames 29-57 at 540 pixels, SLAM draw 2: 10.4) is past the
+    # snap: the level axis joins it, the tilted direction is kept
+    tilted_floor = np.array([0.0, np.sin(np.radians(10.0)), np.cos(np.radians(10.0))])
+    out = with_up_axis(np.stack([wall_x, tilted_floor]), up, 5.0, 25.0)
+    np.testing.assert_array_equal(out, [wall_x, tilted_floor, [0, 0, -1]])
     # cameras' up 30 degrees off every axis: no axis to trust, unchanged
     tilted = np.array([np.sin(np.radians(30.0)), 0.0, np.cos(np.radians(30.0))])
-    np.testing.assert_array_equal(with_up_axis(np.stack([wall_y]), tilted, 25.0), [wall_y])
-    np.testing.assert_array_equal(with_up_axis(np.zeros((0, 3)), up, 25.0), [[0, 0, -1]])
+    np.testing.assert_array_equal(with_up_axis(np.stack([wall_y]), tilted, 5.0, 25.0), [wall_y])
+    np.testing.assert_array_equal(with_up_axis(np.zeros((0, 3)), up, 5.0, 25.0), [[0, 0, -1]])
 
 
 def test_level_up_makes_walls_within_reach_plumb():
